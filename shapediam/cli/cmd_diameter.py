@@ -1,0 +1,32 @@
+"""``shapediam diameter PARTS [--at PHI ...]``."""
+
+from __future__ import annotations
+
+from ..diameter import diameter_function
+from ..io import read_parts
+from ._common import add_output_option, emit, finite_float
+
+
+def register(sub) -> None:
+    p = sub.add_parser("diameter", help="exact diameter function of each part")
+    p.add_argument("parts", metavar="PARTS", help="parts file (.json)")
+    p.add_argument("--at", metavar="PHI", type=finite_float, nargs="+", action="extend", default=None,
+                   help="also evaluate d at these angles (radians)")
+    add_output_option(p)
+    p.set_defaults(func=run)
+
+
+def diameter_record(part, at=None) -> dict:
+    d = diameter_function(part.polygon)
+    rec = {"name": part.name, "perimeter": part.polygon.perimeter}
+    rec.update(d.to_dict())
+    rec["hull_used"] = part.hull_used
+    if at is not None:
+        rec["values"] = [float(v) for v in d(at)]
+    return rec
+
+
+def run(args) -> int:
+    parts = read_parts(args.parts)
+    emit([diameter_record(p, args.at) for p in parts], args)
+    return 0

@@ -1,0 +1,336 @@
+"""Exact diameter functions of polygons (Rao & Goldberg, Sections 1.2-1.3).
+
+The diameter function ``d(phi)`` of a convex polygon is the distance between
+the two parallel supporting lines at orientation ``phi``. Between consecutive
+transition orientations (edge orientations mod pi) the same antipodal vertex
+pair touches both lines, so ``d(phi) = l_j cos(phi + alpha_j)`` exactly, with
+``l_j`` the pair's distance. :func:`diameter_function` finds every piece by
+rotating calipers in O(n) after the hull; nothing is sampled.
+
+References
+----------
+.. [1] A. S. Rao and K. Y. Goldberg, "Shape from Diameter: Recognizing
+   Polygonal Parts with a Parallel-Jaw Gripper", 1993.
+"""
+
+from __future__ import annotations
+
+import math
+from functools import cached_property
+
+import numpy as np
+
+from .errors import InvalidInputError
+from .polygon import Polygon
+from .tolerance import ANGLE_TOL, REL_TOL, mod_2pi
+
+__all__ = ["DiameterFunction", "diameter_function", "width_bruteforce"]
+
+PI = math.pi
+
+
+def _ro(a) -> np.ndarray:
+    a = np.array(a, dtype=float)
+    a.setflags(write=False)
+    return a
+
+
+class DiameterFunction:
+    """A diameter function in the paper's cyclic form, exactly.
+
+    Parameters
+    ----------
+    transitions : (Z,) float
+        The transition orientations Phi, strictly increasing in ``[0, pi)``.
+    l, alpha : (Z,) float
+        ``d(phi) = l[j] * cos(phi + alpha[j])`` for ``phi`` in
+        ``[transitions[j], transitions[j+1])``; the last piece wraps to
+        ``transitions[0] + pi``.
+    perimeters : (Z,) float, optional
+        ``t(phi)`` at each transition. For a polygon these are its edge-length
+        sums; when omitted they are the slope jumps of ``d`` at each
+        transition, which Lemma 2 of [1]_ shows to be the same numbers.
+    polygon : Polygon, optional
+        The polygon the function was computed from.
+
+    Notes
+    -----
+    Minima, kinks and maxima are classified from one-sided slopes at the
+    transitions; a one-sided slope of exactly zero is a sinusoid's crest, so
+    the function falls away on that side (a right angle in the polygon gives
+    such a kink). All arrays are read-only.
+    """
+
+    def __init__(self, transitions, l, alpha, perimeters=None, polygon: Polygon | None = None):
+        phi = np.asarray(transitions, float)
+        l = np.asarray(l, float)
+        alpha = np.asarray(alpha, float)
+        if not (phi.ndim == 1 and phi.shape == l.shape == alpha.shape and len(phi) >= 1):
+            raise InvalidInputError("transitions, l and alpha must be 1-d arrays of one length")
+        if np.any(np.diff(phi) <= 0) or phi[0] < 0 or phi[-1] >= PI:
+            raise InvalidInputError("transitions must increase strictly within [0, pi)")
+        if np.any(l <= 0):
+            raise InvalidInputError("every amplitude l_j must be positive")
+        self._phi = _ro(phi)
+        self._l = _ro(l)
+        self._alpha = _ro(mod_2pi(alpha))
+        self._t = None if perimeters is None else _ro(perimeters)
+        self.polygon = polygon
+
+    # -- the paper's quantities ------------------------------------------------
+    @property
+    def transitions(self) -> np.ndarray:
+        """Phi: the transition orientations in ``[0, pi)``, ``(Z,)`` float."""
+        return self._phi
+
+    @property
+    def l(self) -> np.ndarray:
+        return self._l
+
+    @property
+    def alpha(self) -> np.ndarray:
+        return self._alpha
+
+    @property
+    def Z(self) -> int:
+        """Number of transitions in ``[0, pi)`` (the paper's Z counts S^1: 2Z)."""
+        return len(self._phi)
+
+    @cached_property
+    def scale(self) -> float:
+        """Largest amplitude: the part's diameter, the length scale of tolerances."""
+        return float(self._l.max())
+
+    @cached_property
+    def ends(self) -> np.ndarray:
+        """End of each cyclic piece; the last is ``transitions[0] + pi``."""
+        return _ro(np.append(self._phi[1:], self._phi[0] + PI))
+
+    def _slopes(self):
+        """One-sided slopes ``d'(phi_j-)`` and ``d'(phi_j+)`` at each transition."""
+        phi, l, a = self._phi, self._l, self._alpha
+        right = -l * np.sin(phi + a)
+        # The piece before transition j is j-1; before transition 0 it is the
+        # wrapping piece, evaluated one period later.
+        prev = np.roll(np.arange(self.Z), 1)
+        at = phi.copy()
+        at[0] += PI
+        left = -l[prev] * np.sin(at + a[prev])
+        return left, right
+
+    @cached_property
+    def slope_jumps(self) -> np.ndarray:
+        """``d'(phi_j+) - d'(phi_j-)``; Lemma 2 of [1]_: equals ``t(phi_j)``."""
+        left, right = self._slopes()
+        return _ro(right - left)
+
+    @property
+    def perimeters(self) -> np.ndarray:
+        """t at each transition, ``(Z,)`` float."""
+        return self._t if self._t is not None else self.slope_jumps
+
+    @cached_property
+    def _kind(self) -> np.ndarray:
+        # 0 = minimum, 1 = kink, 2 = maximum at a transition (never for a polygon)
+        left, right = self._slopes()
+        tol = REL_TOL * self.scale
+        left_rising = left >= -tol  # a zero slope is a crest: lower to the left
+        right_rising = right > tol  # a zero slope is a crest: lower to the right
+        kind = np.ones(self.Z, int)
+        kind[~left_rising & right_rising] = 0
+        kind[left_rising & ~right_rising] = 2
+        return kind
+
+    @cached_property
+    def minima(self) -> np.ndarray:
+        """Stable orientations: transitions that are local minima, ``(m,)`` float."""
+        return _ro(self._phi[self._kind == 0])
+
+    @cached_property
+    def kinks(self) -> np.ndarray:
+        """Transitions that are not minima (nor maxima), ``(k,)`` float."""
+        return _ro(self._phi[self._kind == 1])
+
+    @cached_property
+    def transition_maxima(self) -> np.ndarray:
+        """Maxima that fall on a transition: empty for every polygon (Theorem 1)."""
+        return _ro(self._phi[self._kind == 2])
+
+    @cached_property
+    def _interior_maxima(self):
+        # The crest of piece j sits where phi + alpha_j = 0 (mod 2 pi).
+        start = self._phi
+        crest = start + mod_2pi(-self._alpha - start)
+        inside = (crest > start + ANGLE_TOL) & (crest < self.ends - ANGLE_TOL)
+        return np.remainder(crest[inside], PI), self._l[inside]
+
+    @cached_property
+    def maxima(self) -> np.ndarray:
+        """Local maxima in ``[0, pi)``, sorted, ``(m,)`` float."""
+        at, _ = self._interior_maxima
+        allmax = np.concatenate([at, self.transition_maxima])
+        return _ro(np.sort(np.where(allmax >= PI - ANGLE_TOL, 0.0, allmax)))
+
+    @cached_property
+    def maxima_values(self) -> np.ndarray:
+        return _ro(self(self.maxima))
+
+    @cached_property
+    def minima_values(self) -> np.ndarray:
+        return _ro(self(self.minima))
+
+    @property
+    def m(self) -> int:
+        """Number of minima in ``[0, pi)``."""
+        return len(self.minima)
+
+    @property
+    def k(self) -> int:
+        """Number of kinks in ``[0, pi)``."""
+        return len(self.kinks)
+
+    @cached_property
+    def is_minimum(self) -> np.ndarray:
+        """Boolean mask over transitions."""
+        m = self._kind == 0
+        m.setflags(write=False)
+        return m
+
+    # -- evaluation --------------------------------------------------------------
+    def piece_index(self, phi) -> np.ndarray:
+        """Index j of the cyclic piece containing each orientation (left-closed)."""
+        x = np.remainder(np.asarray(phi, float), PI)
+        j = np.searchsorted(self._phi, x, side="right") - 1
+        return np.where(j < 0, self.Z - 1, j)
+
+    def __call__(self, phi):
+        """``d(phi)``, vectorised; any real angles (period pi)."""
+        x = np.asarray(phi, float)
+        j = self.piece_index(x)
+        v = self._l[j] * np.cos(x + self._alpha[j] + PI * self._period_shift(x, j))
+        return v if v.ndim else float(v)
+
+    def derivative(self, phi):
+        """``d'(phi)`` (right derivative at transitions)."""
+        x = np.asarray(phi, float)
+        j = self.piece_index(x)
+        v = -self._l[j] * np.sin(x + self._alpha[j] + PI * self._period_shift(x, j))
+        return v if v.ndim else float(v)
+
+    def _period_shift(self, x, j):
+        # Piece j's formula holds on [phi_j, phi_{j+1}); an angle elsewhere is
+        # moved there by a whole number of periods pi, and cos(. + k pi)
+        # = (-1)^k cos(.), so we add k pi to the phase.
+        start = self._phi[j]
+        return np.floor((x - start) / PI) * -1.0
+
+    # -- the spec's piece list ------------------------------------------------------
+    @cached_property
+    def pieces(self) -> np.ndarray:
+        """Pieces covering ``[0, pi)``: rows ``(start, end, l, alpha)``, ``(P, 4)``.
+
+        The wrapping cyclic piece is cut at 0; its part on ``[0, phi_0)`` has
+        the same ``l`` and ``alpha + pi``, since ``d`` has period pi.
+        """
+        rows = []
+        if self._phi[0] > 0:
+            rows.append((0.0, self._phi[0], self._l[-1], mod_2pi(self._alpha[-1] + PI)))
+        for j in range(self.Z):
+            end = self._phi[j + 1] if j + 1 < self.Z else PI
+            rows.append((self._phi[j], end, self._l[j], self._alpha[j]))
+        return _ro(rows)
+
+    def to_dict(self) -> dict:
+        """The fields ``shapediam diameter`` prints (spec.md)."""
+        d = {
+            "transitions": self._phi.tolist(),
+            "perimeters": self.perimeters.tolist(),
+            "minima": self.minima.tolist(),
+            "kinks": self.kinks.tolist(),
+            "maxima": self.maxima.tolist(),
+            "pieces": [
+                {"start": float(s), "end": float(e), "l": float(l), "alpha": float(a)}
+                for s, e, l, a in self.pieces
+            ],
+        }
+        return d
+
+    def __repr__(self) -> str:
+        return f"DiameterFunction(Z={self.Z}, m={self.m}, k={self.k})"
+
+
+def diameter_function(polygon) -> DiameterFunction:
+    """The exact diameter function of a polygon (or any point set's hull).
+
+    Rotating calipers: edge directions of a convex counter-clockwise polygon
+    increase, so the orientations ``theta mod pi`` form two sorted runs (edges
+    pointing into the upper and the lower half-plane). Merging them gives the
+    transitions, and counting how many edges of each run have been passed
+    gives the two support vertices of every piece. O(n) after the hull.
+
+    Implements the piecewise-sinusoid form of Section 1.2 of [1]_.
+
+    Parameters
+    ----------
+    polygon : Polygon or (n, 2) float
+        The part; a point set is replaced by its hull.
+
+    Returns
+    -------
+    DiameterFunction
+    """
+    P = polygon if isinstance(polygon, Polygon) else Polygon(polygon)
+    V = P.vertices
+    n = len(V)
+    theta = mod_2pi(P.edge_directions)
+    k0 = int(np.argmin(theta))
+    V = np.roll(V, -k0, axis=0)
+    theta = np.roll(theta, -k0)
+    lengths = np.roll(P.edge_lengths, -k0)
+    # Edges in [pi - tol, pi) are parallel to orientation 0: they count as
+    # upper-run events at angle 0, not as lower-run events at ~pi.
+    is_lower = theta < PI - ANGLE_TOL
+    ev = np.where(is_lower, theta, np.maximum(theta - PI, 0.0))
+    order = np.argsort(ev, kind="stable")  # two sorted runs: linear-time merge
+    ev_sorted = ev[order]
+    new_group = np.empty(n, bool)
+    new_group[0] = True
+    new_group[1:] = np.diff(ev_sorted) > ANGLE_TOL
+    gid = np.cumsum(new_group) - 1
+    Z = int(gid[-1]) + 1
+    first = np.flatnonzero(new_group)
+    last = np.append(first[1:], n) - 1
+    transitions = ev_sorted[first]
+    lower_passed = np.cumsum(is_lower[order])[last]
+    upper_passed = np.cumsum(~is_lower[order])[last]
+    n_lower = int(is_lower.sum())
+    lo = V[lower_passed % n]
+    hi = V[(n_lower + upper_passed) % n]
+    u = hi - lo
+    l = np.hypot(u[:, 0], u[:, 1])
+    alpha = np.arctan2(u[:, 0], u[:, 1])
+    t = np.bincount(gid, weights=lengths[order], minlength=Z)
+    return DiameterFunction(transitions, l, alpha, perimeters=t, polygon=P)
+
+
+def width_bruteforce(points, phi) -> np.ndarray:
+    """Width of a point set at orientations ``phi`` by projecting every point.
+
+    O(n) per angle; the reference the exact pieces are tested against and the
+    sampled baseline of the benchmark.
+
+    Parameters
+    ----------
+    points : (n, 2) float
+    phi : (a,) float
+
+    Returns
+    -------
+    (a,) float
+    """
+    pts = np.asarray(points, float)
+    pts = pts - pts.mean(axis=0)
+    phi = np.atleast_1d(np.asarray(phi, float))
+    nrm = np.column_stack([-np.sin(phi), np.cos(phi)])
+    proj = pts @ nrm.T
+    return proj.max(axis=0) - proj.min(axis=0)

@@ -1,0 +1,136 @@
+"""The one plotting module: style, figure creation and deterministic saving.
+
+Notebooks only call the library and this module. Every figure is saved with
+fixed metadata (no software version, no date) at a fixed resolution, so that
+regenerating a figure gives a byte-identical file on the same pinned stack.
+
+Environment
+-----------
+SHAPEDIAM_FIGURES_DIR
+    Where :func:`save_figure` and :func:`save_table` write (default
+    ``figures`` below the current directory). Set by the notebook runner.
+SHAPEDIAM_FAST
+    ``1`` for the fast mode the test suite uses: notebooks shrink their
+    sweeps (see :func:`fast_mode`), and may skip expensive parts.
+SHAPEDIAM_MANIFEST
+    A file to which every saved path is appended (used by the runner to list
+    what each notebook wrote).
+"""
+
+from __future__ import annotations
+
+import io
+import os
+from contextlib import contextmanager
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+
+from .io import dumps, write_bytes_atomic  # noqa: E402
+
+__all__ = [
+    "STYLE",
+    "DPI",
+    "COLORS",
+    "fast_mode",
+    "figures_dir",
+    "figure",
+    "save_figure",
+    "save_table",
+    "save_json",
+    "style",
+]
+
+DPI = 120
+COLORS = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2", "#17becf"]
+
+STYLE = {
+    "figure.dpi": DPI,
+    "savefig.dpi": DPI,
+    "font.family": "DejaVu Sans",
+    "font.size": 9,
+    "axes.titlesize": 10,
+    "axes.labelsize": 9,
+    "axes.grid": True,
+    "grid.alpha": 0.3,
+    "axes.prop_cycle": matplotlib.cycler(color=COLORS),
+    "lines.linewidth": 1.4,
+    "legend.fontsize": 8,
+    "legend.frameon": False,
+    "svg.hashsalt": "shapediam",
+    "path.simplify": False,
+}
+
+_METADATA = {"png": {"Software": None}, "pdf": {"Creator": None, "Producer": None, "CreationDate": None},
+             "svg": {"Date": None, "Creator": None}}
+
+
+def fast_mode() -> bool:
+    """True when the notebooks run in the test suite's fast mode."""
+    return os.environ.get("SHAPEDIAM_FAST", "0") not in ("", "0", "false", "no")
+
+
+def figures_dir() -> Path:
+    return Path(os.environ.get("SHAPEDIAM_FIGURES_DIR", "figures"))
+
+
+@contextmanager
+def style():
+    """Context manager applying the package style."""
+    with plt.rc_context(STYLE):
+        yield
+
+
+def figure(*args, **kwargs):
+    """``plt.subplots`` under the package style; returns ``(fig, axes)``."""
+    with plt.rc_context(STYLE):
+        return plt.subplots(*args, **kwargs)
+
+
+def _record(path: Path) -> None:
+    manifest = os.environ.get("SHAPEDIAM_MANIFEST")
+    if manifest:
+        with open(manifest, "a", encoding="utf-8") as fh:
+            fh.write(str(path) + "\n")
+
+
+def save_figure(fig, name: str, fmt: str = "png") -> Path:
+    """Save ``fig`` as ``<figures_dir>/<name>.<fmt>`` deterministically and close it."""
+    path = figures_dir() / f"{name}.{fmt}"
+    buf = io.BytesIO()
+    with plt.rc_context(STYLE):
+        fig.savefig(buf, format=fmt, dpi=DPI, metadata=_METADATA.get(fmt))
+    plt.close(fig)
+    write_bytes_atomic(path, buf.getvalue())
+    _record(path)
+    return path
+
+
+def save_table(rows, name: str, columns=None) -> Path:
+    """Save a list of dicts as a Markdown table ``<figures_dir>/<name>.md``."""
+    rows = list(rows)
+    cols = list(columns or (rows[0].keys() if rows else []))
+
+    def fmt(v):
+        if isinstance(v, float):
+            return f"{v:.6g}"
+        return str(v)
+
+    lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
+    lines += ["| " + " | ".join(fmt(r.get(c, "")) for c in cols) + " |" for r in rows]
+    path = figures_dir() / f"{name}.md"
+    write_bytes_atomic(path, ("\n".join(lines) + "\n").encode("utf-8"))
+    _record(path)
+    return path
+
+
+def save_json(obj, name: str) -> Path:
+    """Save ``obj`` as ``<figures_dir>/<name>.json`` (sorted keys, fixed layout)."""
+    path = figures_dir() / f"{name}.json"
+    write_bytes_atomic(path, (dumps(obj) + "\n").encode("utf-8"))
+    _record(path)
+    return path

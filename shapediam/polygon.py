@@ -1,0 +1,313 @@
+"""Convex polygons, the parts of both papers.
+
+A part is a planar point set; only its convex hull matters to a parallel-jaw
+gripper (Rao & Goldberg, Section 1.2) and to a light-beam probe of its outline
+(Canny & Paulos, Section 4), so :class:`Polygon` always stores the hull:
+counter-clockwise, without repeated or collinear vertices (spec.md).
+"""
+
+from __future__ import annotations
+
+import math
+from functools import cached_property
+
+import numpy as np
+
+from .errors import DegenerateGeometryError, GeometryError
+from .tolerance import ANGLE_TOL, length_tol
+
+__all__ = ["Polygon", "convex_hull", "is_strictly_convex_ccw", "as_points"]
+
+
+def _readonly(a: np.ndarray) -> np.ndarray:
+    a = np.ascontiguousarray(a, dtype=float)
+    a.setflags(write=False)
+    return a
+
+
+def as_points(points, name: str = "points") -> np.ndarray:
+    """Validate and convert to a ``(n, 2)`` float array.
+
+    Raises
+    ------
+    GeometryError
+        If the input is not an (n, 2) array of finite numbers.
+    """
+    try:
+        arr = np.asarray(points, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise GeometryError(f"{name} must be a list of [x, y] number pairs ({exc})") from None
+    if arr.ndim != 2 or arr.shape[1] != 2:
+        raise GeometryError(f"{name} must have shape (n, 2), got {arr.shape}")
+    if not np.all(np.isfinite(arr)):
+        bad = int(np.flatnonzero(~np.all(np.isfinite(arr), axis=1))[0])
+        raise GeometryError(f"{name} has a non-finite coordinate at index {bad}: {arr[bad].tolist()}")
+    return arr
+
+
+def _turn_is_left(o: np.ndarray, a: np.ndarray, b: np.ndarray) -> bool:
+    """Strict left turn o -> a -> b, with near-collinear counted as not left.
+
+    The test is on the sine of the turning angle, so it does not depend on the
+    part's size or on how far it sits from the origin (coordinates are
+    centred before the hull is built).
+    """
+    u = a - o
+    v = b - a
+    cross = u[0] * v[1] - u[1] * v[0]
+    return cross > ANGLE_TOL * math.hypot(*u) * math.hypot(*v)
+
+
+def convex_hull(points) -> np.ndarray:
+    """Vertices of the convex hull, counter-clockwise, no collinear vertices.
+
+    Andrew's monotone chain on coordinates centred at the bounding-box centre,
+    with the collinearity test of :mod:`shapediam.tolerance` (turning angle).
+
+    Parameters
+    ----------
+    points : (n, 2) float
+        Any point set.
+
+    Returns
+    -------
+    hull : (h, 2) float
+        ``h >= 3`` vertices, counter-clockwise, starting at the lowest-leftmost.
+
+    Raises
+    ------
+    DegenerateGeometryError
+        If the points do not span a region of positive area.
+    """
+    pts = as_points(points)
+    if len(pts) < 3:
+        raise DegenerateGeometryError(f"a part needs at least three non-collinear points, got {len(pts)} point(s)")
+    centre = (pts.min(axis=0) + pts.max(axis=0)) / 2
+    local = pts - centre
+    scale = float(np.max(np.ptp(local, axis=0)))
+    if scale <= 0:
+        raise DegenerateGeometryError("all points coincide: a part needs three non-collinear points")
+    order = np.lexsort((local[:, 1], local[:, 0]))
+    srt = local[order]
+    # Drop coincident points first: duplicates break the turn test.
+    keep = np.ones(len(srt), bool)
+    keep[1:] = np.any(np.abs(np.diff(srt, axis=0)) > length_tol(scale), axis=1)
+    srt = srt[keep]
+
+    def chain(seq):
+        out: list[np.ndarray] = []
+        for p in seq:
+            while len(out) >= 2 and not _turn_is_left(out[-2], out[-1], p):
+                out.pop()
+            out.append(p)
+        return out
+
+    lower = chain(srt)
+    upper = chain(srt[::-1])
+    hull = np.array(lower[:-1] + upper[:-1])
+    if len(hull) < 3:
+        raise DegenerateGeometryError("the points are collinear: a part needs three non-collinear points")
+    # A final sweep: the chain's wrap-around vertex can still be collinear.
+    changed = True
+    while changed and len(hull) > 3:
+        changed = False
+        for i in range(len(hull)):
+            if not _turn_is_left(hull[i - 1], hull[i], hull[(i + 1) % len(hull)]):
+                hull = np.delete(hull, i, axis=0)
+                changed = True
+                break
+    if len(hull) < 3 or not all(_turn_is_left(hull[i - 1], hull[i], hull[(i + 1) % len(hull)]) for i in range(3)):
+        raise DegenerateGeometryError("the points are collinear: a part needs three non-collinear points")
+    return hull + centre
+
+
+def is_strictly_convex_ccw(points) -> bool:
+    """True when ``points`` are, in the given order, a strictly convex CCW polygon."""
+    pts = as_points(points)
+    if len(pts) < 3:
+        return False
+    centre = pts.mean(axis=0)
+    loc = pts - centre
+    n = len(loc)
+    for i in range(n):
+        if not _turn_is_left(loc[i - 1], loc[i], loc[(i + 1) % n]):
+            return False
+    # Strict left turns everywhere and a total turn of 2 pi: simple and convex.
+    e = np.roll(loc, -1, axis=0) - loc
+    ang = np.arctan2(e[:, 1], e[:, 0])
+    turn = np.remainder(np.diff(np.append(ang, ang[0])), 2 * math.pi)
+    return bool(abs(turn.sum() - 2 * math.pi) < 1e-6)
+
+
+class Polygon:
+    """An immutable convex polygon: the convex hull of the given points.
+
+    Parameters
+    ----------
+    points : (n, 2) float
+        Any planar point set with at least three non-collinear points.
+
+    Attributes
+    ----------
+    vertices : (h, 2) float
+        Hull vertices, counter-clockwise, read-only.
+    hull_used : bool
+        True when the input was not already a strictly convex polygon listed
+        counter-clockwise or clockwise (spec.md: the output says so).
+
+    Raises
+    ------
+    GeometryError
+        Non-finite coordinates or a wrongly shaped array.
+    DegenerateGeometryError
+        Fewer than three non-collinear points.
+
+    Examples
+    --------
+    >>> Polygon([[0, 0], [2, 0], [1, 2], [1, 0.5]]).n
+    3
+    """
+
+    __slots__ = ("_vertices", "_hull_used", "__dict__")
+
+    def __init__(self, points):
+        pts = as_points(points)
+        hull = convex_hull(pts)
+        self._hull_used = not (
+            len(pts) == len(hull) and (is_strictly_convex_ccw(pts) or is_strictly_convex_ccw(pts[::-1]))
+        )
+        self._vertices = _readonly(hull)
+
+    # -- construction helpers ------------------------------------------------
+    @classmethod
+    def regular(cls, n: int, radius: float = 1.0, phase: float = 0.0) -> "Polygon":
+        """Regular ``n``-gon of circumradius ``radius`` centred at the origin."""
+        if n < 3:
+            raise GeometryError(f"a regular polygon needs n >= 3, got {n}")
+        t = phase + 2 * math.pi * np.arange(n) / n
+        return cls(np.column_stack([radius * np.cos(t), radius * np.sin(t)]))
+
+    @classmethod
+    def from_edge_vectors(cls, vectors, start=(0.0, 0.0)) -> "Polygon":
+        """Polygon whose edges are ``vectors`` in the given order.
+
+        The vectors must close (sum to zero within tolerance) and turn left;
+        they are used as given, so parallel consecutive vectors merge.
+        """
+        vec = as_points(vectors, "edge vectors")
+        scale = float(np.sum(np.hypot(vec[:, 0], vec[:, 1])))
+        if scale <= 0 or np.hypot(*vec.sum(axis=0)) > length_tol(scale) * len(vec):
+            raise GeometryError("edge vectors do not close: their sum is not zero")
+        pts = np.asarray(start, float) + np.vstack([[0.0, 0.0], np.cumsum(vec, axis=0)[:-1]])
+        return cls(pts)
+
+    # -- basic geometry ----------------------------------------------------------
+    @property
+    def vertices(self) -> np.ndarray:
+        return self._vertices
+
+    @property
+    def hull_used(self) -> bool:
+        return self._hull_used
+
+    @property
+    def n(self) -> int:
+        """Number of vertices (= number of edges)."""
+        return len(self._vertices)
+
+    def __len__(self) -> int:
+        return self.n
+
+    def __repr__(self) -> str:
+        return f"Polygon({np.array2string(self._vertices, precision=6, separator=', ')})"
+
+    @cached_property
+    def edges(self) -> np.ndarray:
+        """Edge vectors ``v[i+1] - v[i]``, ``(n, 2)`` float, read-only."""
+        return _readonly(np.roll(self._vertices, -1, axis=0) - self._vertices)
+
+    @cached_property
+    def edge_lengths(self) -> np.ndarray:
+        """``(n,)`` float, read-only."""
+        return _readonly(np.hypot(self.edges[:, 0], self.edges[:, 1]))
+
+    @cached_property
+    def edge_directions(self) -> np.ndarray:
+        """Direction angle of each edge vector in ``[0, 2 pi)``, ``(n,)`` float."""
+        e = self.edges
+        return _readonly(np.remainder(np.arctan2(e[:, 1], e[:, 0]), 2 * math.pi))
+
+    @cached_property
+    def edge_orientations(self) -> np.ndarray:
+        """Orientation of each edge's line in ``[0, pi)`` (the set Phi_P)."""
+        from .tolerance import mod_pi
+
+        return _readonly(mod_pi(self.edge_directions))
+
+    @cached_property
+    def perimeter(self) -> float:
+        return float(self.edge_lengths.sum())
+
+    @cached_property
+    def area(self) -> float:
+        v = self._vertices - self._vertices.mean(axis=0)
+        x, y = v[:, 0], v[:, 1]
+        return float(0.5 * np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y))
+
+    @cached_property
+    def centroid(self) -> np.ndarray:
+        """Area centroid, ``(2,)`` float."""
+        c0 = self._vertices.mean(axis=0)
+        v = self._vertices - c0
+        x, y = v[:, 0], v[:, 1]
+        x1, y1 = np.roll(x, -1), np.roll(y, -1)
+        cr = x * y1 - x1 * y
+        a = cr.sum() / 2
+        c = np.array([np.sum((x + x1) * cr), np.sum((y + y1) * cr)]) / (6 * a)
+        return _readonly(c + c0)
+
+    @cached_property
+    def radius(self) -> float:
+        """Largest distance from the centroid to a vertex."""
+        d = self._vertices - self.centroid
+        return float(np.max(np.hypot(d[:, 0], d[:, 1])))
+
+    @cached_property
+    def size(self) -> float:
+        """The polygon's diameter (largest vertex distance): the length scale of tolerances.
+
+        Every antipodal pair is the vector of one piece of the diameter
+        function, so this is the largest piece amplitude ``l_j``.
+        """
+        from .diameter import diameter_function
+
+        return float(diameter_function(self).l.max())
+
+    @cached_property
+    def n_parallel_pairs(self) -> int:
+        """``p``: the number of pairs of parallel edges (Lemma 1 of Rao & Goldberg)."""
+        o = np.sort(self.edge_orientations)
+        gaps = np.diff(np.append(o, o[0] + math.pi))
+        return int(np.count_nonzero(gaps <= ANGLE_TOL))
+
+    # -- transformations (each returns a new polygon) ------------------------------
+    def translated(self, offset) -> "Polygon":
+        return Polygon(self._vertices + np.asarray(offset, float))
+
+    def rotated(self, angle: float, about=(0.0, 0.0)) -> "Polygon":
+        c, s = math.cos(angle), math.sin(angle)
+        r = np.array([[c, -s], [s, c]])
+        o = np.asarray(about, float)
+        return Polygon((self._vertices - o) @ r.T + o)
+
+    def scaled(self, factor: float) -> "Polygon":
+        if not (math.isfinite(factor) and factor > 0):
+            raise GeometryError(f"scale factor must be a positive finite number, got {factor}")
+        return Polygon(self._vertices * factor)
+
+    def point_reflected(self) -> "Polygon":
+        """Reflection through the origin (the Theorem 1 construction's other half)."""
+        return Polygon(-self._vertices)
+
+    def to_list(self) -> list[list[float]]:
+        return self._vertices.tolist()

@@ -1,0 +1,106 @@
+"""Run every notebook and regenerate ``figures/`` (``make figures``).
+
+Notebooks are jupytext percent scripts under ``notebooks/``; each is
+converted in memory, executed by nbclient in a fresh kernel with the figures
+directory and fast mode passed through the environment, and what it saved is
+listed. ``python -m shapediam.repro --out figures`` and ``shapediam
+reproduce`` both end here.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from .errors import ShapediamError
+
+__all__ = ["find_notebooks", "run_notebook", "reproduce", "main"]
+
+
+def repo_root() -> Path:
+    here = Path(__file__).resolve().parent.parent
+    return here if (here / "notebooks").is_dir() else Path.cwd()
+
+
+def find_notebooks(directory=None) -> list[Path]:
+    d = Path(directory) if directory else repo_root() / "notebooks"
+    return sorted(p for p in d.glob("*.py") if not p.name.startswith("_"))
+
+
+def run_notebook(path, out_dir, fast: bool = False, timeout: int = 1800) -> list[Path]:
+    """Execute one notebook; return the files it saved."""
+    import jupytext
+    from nbclient import NotebookClient
+    from nbclient.exceptions import CellExecutionError
+
+    path = Path(path)
+    out_dir = Path(out_dir).resolve()
+    out_dir.mkdir(parents=True, exist_ok=True)
+    nb = jupytext.read(path)
+    with tempfile.NamedTemporaryFile("r", suffix=".manifest", delete=False) as mf:
+        manifest = mf.name
+    env_keys = {
+        "SHAPEDIAM_FIGURES_DIR": str(out_dir),
+        "SHAPEDIAM_FAST": "1" if fast else "0",
+        "SHAPEDIAM_MANIFEST": manifest,
+        "MPLBACKEND": "Agg",
+        "PYTHONHASHSEED": "0",
+    }
+    old = {k: os.environ.get(k) for k in env_keys}
+    os.environ.update(env_keys)
+    try:
+        client = NotebookClient(nb, timeout=timeout, kernel_name="python3",
+                                resources={"metadata": {"path": str(repo_root())}})
+        try:
+            client.execute()
+        except CellExecutionError as exc:
+            last = str(exc).strip().splitlines()
+            raise ShapediamError(f"notebook {path.name} failed: {last[-1] if last else exc}") from exc
+        with open(manifest, encoding="utf-8") as fh:
+            written = [Path(line.strip()) for line in fh if line.strip()]
+    finally:
+        for k, v in old.items():
+            if v is None:
+                os.environ.pop(k, None)
+            else:
+                os.environ[k] = v
+        os.unlink(manifest)
+    return list(dict.fromkeys(written))
+
+
+def reproduce(out_dir="figures", fast: bool = False, notebooks=None, progress=sys.stderr) -> list[dict]:
+    """Run every notebook, printing one progress line each; return what was written."""
+    books = [Path(b) for b in notebooks] if notebooks else find_notebooks()
+    if not books:
+        raise ShapediamError("no notebooks found under notebooks/")
+    done = []
+    for i, nb in enumerate(books, 1):
+        t0 = time.perf_counter()
+        print(f"[{i}/{len(books)}] {nb.name} ...", file=progress, flush=True)
+        files = run_notebook(nb, out_dir, fast=fast)
+        dt = time.perf_counter() - t0
+        print(f"[{i}/{len(books)}] {nb.name}: {dt:.1f} s, wrote {len(files)} file(s)", file=progress, flush=True)
+        done.append({"notebook": nb.name, "seconds": round(dt, 1), "files": [str(f) for f in files]})
+    return done
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m shapediam.repro")
+    ap.add_argument("--out", default="figures")
+    ap.add_argument("--fast", action="store_true")
+    ap.add_argument("notebooks", nargs="*")
+    a = ap.parse_args(argv)
+    try:
+        reproduce(a.out, fast=a.fast, notebooks=a.notebooks or None)
+    except ShapediamError as exc:
+        print(f"shapediam reproduce: error: {exc}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,49 @@
+"""Canonical parts, defined once for every test (shapely's habit).
+
+Each is a plain vertex list; build a Polygon where a test needs one.
+"""
+
+import math
+
+SQRT3 = math.sqrt(3.0)
+
+UNIT_SQUARE = [[0, 0], [1, 0], [1, 1], [0, 1]]
+RECTANGLE = [[0, 0], [2, 0], [2, 1], [0, 1]]
+EQUILATERAL = [[0, 0], [2, 0], [1, SQRT3]]
+# Spec.md's example triangle (its apex rounded as in the file).
+SPEC_TRIANGLE = [[0, 0], [2, 0], [1, 1.7320508]]
+OBTUSE = [[0, 0], [5, 0], [1, 1]]
+RIGHT_ISOSCELES = [[0, 0], [1, 0], [0, 1]]
+# The house of Section 3.5.3: a unit square with a roof.
+HOUSE = [[0, 0], [1, 0], [1, 1], [0.5, 1.5], [0, 1]]
+REGULAR_HEXAGON = [[math.cos(k * math.pi / 3), math.sin(k * math.pi / 3)] for k in range(6)]
+# A general four-sided part with one kink (Fig. 2 style: no parallel edges).
+QUADRILATERAL = [[0, 0], [4, 0], [3.2, 2.2], [0.6, 1.6]]
+TRAPEZOID = [[0, 0], [4, 0], [3, 1.5], [1, 1.5]]
+PARALLELOGRAM = [[0, 0], [3, 0], [4, 1.5], [1, 1.5]]
+FAR_TRIANGLE = [[1e6, 1e6], [1e6 + 1.0, 1e6], [1e6 + 0.3, 1e6 + 0.8]]
+TINY_TRIANGLE = [[0, 0], [1e-4, 0], [0.3e-4, 0.8e-4]]
+# Small integer polygons for the exact (sympy) checks.
+INTEGER_POLYGONS = {
+    "triangle": [[0, 0], [4, 0], [1, 3]],
+    "obtuse": [[0, 0], [6, 0], [1, 1]],
+    "trapezoid": [[0, 0], [4, 0], [3, 2], [1, 2]],
+    "pentagon": [[0, 0], [3, 0], [4, 2], [2, 4], [-1, 2]],
+    "hexagon": [[0, 0], [2, 0], [3, 1], [2, 3], [0, 3], [-1, 1]],
+    "rectangle": [[0, 0], [3, 0], [3, 2], [0, 2]],
+}
+
+ALL = {
+    "unit_square": UNIT_SQUARE,
+    "rectangle": RECTANGLE,
+    "equilateral": EQUILATERAL,
+    "obtuse": OBTUSE,
+    "right_isosceles": RIGHT_ISOSCELES,
+    "house": HOUSE,
+    "regular_hexagon": REGULAR_HEXAGON,
+    "quadrilateral": QUADRILATERAL,
+    "trapezoid": TRAPEZOID,
+    "parallelogram": PARALLELOGRAM,
+    "far_triangle": FAR_TRIANGLE,
+    "tiny_triangle": TINY_TRIANGLE,
+}
