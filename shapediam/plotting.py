@@ -103,7 +103,7 @@ def save_figure(fig, name: str, fmt: str = "png") -> Path:
     path = figures_dir() / f"{name}.{fmt}"
     buf = io.BytesIO()
     with plt.rc_context(STYLE):
-        fig.savefig(buf, format=fmt, dpi=DPI, metadata=_METADATA.get(fmt))
+        fig.savefig(buf, format=fmt, dpi=DPI, metadata=_METADATA.get(fmt), bbox_inches="tight", pad_inches=0.05)
     plt.close(fig)
     write_bytes_atomic(path, buf.getvalue())
     _record(path)

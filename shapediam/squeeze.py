@@ -1,0 +1,134 @@
+"""Squeeze mechanics: the transfer function Gamma and the sensor function sigma.
+
+Rao & Goldberg, Sections 3.1.1-3.2: a frictionless parallel-jaw squeeze
+locally minimises the jaw distance, so every jaw orientation between two
+adjacent maxima of ``d`` ends at the one minimum between them. Steps are
+left-closed and right-open, ``[max_i, max_{i+1})`` (spec.md).
+
+Orientations are the jaw's orientation in the part frame, modulo pi.
+"""
+
+from __future__ import annotations
+
+import math
+from functools import cached_property
+
+import numpy as np
+
+from .diameter import DiameterFunction, diameter_function
+from .polygon import Polygon
+
+__all__ = ["TransferFunction", "transfer_function"]
+
+PI = math.pi
+
+
+def _ro(a):
+    a = np.array(a, dtype=float)
+    a.setflags(write=False)
+    return a
+
+
+class TransferFunction:
+    """Gamma of one part, with its sensor function sigma = d o Gamma.
+
+    Parameters
+    ----------
+    d : DiameterFunction
+
+    Attributes
+    ----------
+    boundaries : (m,) float
+        Step boundaries (the maxima of d) in ``[0, pi)``, sorted.
+    fixed_points : (m,) float
+        ``fixed_points[i]`` is the stable orientation (minimum of d) reached
+        from step ``[boundaries[i], boundaries[i+1])``; the last step wraps.
+    step_diameters : (m,) float
+        ``d(fixed_points[i])``: sigma on step i.
+    """
+
+    def __init__(self, d: DiameterFunction):
+        self.d = d
+        b = np.asarray(d.maxima, float)
+        z = np.asarray(d.minima, float)
+        if len(b) != len(z) or len(b) == 0:
+            raise ValueError("a diameter function has as many maxima as minima, and at least one")
+        # Pair each step start with the first minimum after it (cyclically).
+        idx = np.searchsorted(z, b, side="right") % len(z)
+        self._b = _ro(b)
+        self._z = _ro(z[idx])
+        self._dz = _ro(d(self._z))
+
+    @property
+    def boundaries(self) -> np.ndarray:
+        return self._b
+
+    @property
+    def fixed_points(self) -> np.ndarray:
+        return self._z
+
+    @property
+    def step_diameters(self) -> np.ndarray:
+        return self._dz
+
+    @property
+    def n_steps(self) -> int:
+        """``|Gamma|``: the number of steps (= stable orientations in [0, pi))."""
+        return len(self._b)
+
+    @cached_property
+    def step_ends(self) -> np.ndarray:
+        return _ro(np.append(self._b[1:], self._b[0] + PI))
+
+    def step_index(self, phi) -> np.ndarray:
+        """Index of the step containing each orientation (left-closed)."""
+        x = np.remainder(np.asarray(phi, float), PI)
+        i = np.searchsorted(self._b, x, side="right") - 1
+        return np.where(i < 0, self.n_steps - 1, i)
+
+    def __call__(self, phi):
+        """``Gamma(phi)`` in ``[0, pi)``, vectorised."""
+        v = self._z[self.step_index(phi)]
+        return v if np.ndim(v) else float(v)
+
+    def sigma(self, phi):
+        """``sigma(phi) = d(Gamma(phi))``: the jaw distance after squeezing at phi."""
+        v = self._dz[self.step_index(phi)]
+        return v if np.ndim(v) else float(v)
+
+    def steps(self) -> list[tuple[float, float, float, float]]:
+        """``(start, end, fixed_point, diameter)`` per step; the last ends past pi."""
+        return [(float(s), float(e), float(z), float(dz))
+                for s, e, z, dz in zip(self._b, self.step_ends, self._z, self._dz)]
+
+    def normalized_steps(self, x: float) -> list[tuple[float, float, float, float]]:
+        """Steps of ``Gamma^(x)(theta) = Gamma(theta + x)`` over ``theta`` in [0, pi).
+
+        The paper's normalisation f^(x) of Section 3.2; used to merge two
+        sensor functions relative to two stable orientations (Lemma 5).
+        Returned intervals start at 0 and end at pi.
+        """
+        starts = np.remainder(self._b - x, PI)
+        order = np.argsort(starts, kind="stable")
+        s = starts[order]
+        z, dz = self._z[order], self._dz[order]
+        out = []
+        # theta in [0, s[0]) belongs to the step before the first boundary.
+        if s[0] > 0:
+            out.append((0.0, float(s[0]), float(z[-1]), float(dz[-1])))
+        for i in range(len(s)):
+            end = float(s[i + 1]) if i + 1 < len(s) else PI
+            if end > s[i]:
+                out.append((float(s[i]), end, float(z[i]), float(dz[i])))
+        return out
+
+    def __repr__(self) -> str:
+        return f"TransferFunction(steps={self.n_steps})"
+
+
+def transfer_function(part) -> TransferFunction:
+    """Gamma of a polygon, a point set, or a DiameterFunction."""
+    if isinstance(part, DiameterFunction):
+        return TransferFunction(part)
+    P = part if isinstance(part, Polygon) else Polygon(part)
+    return TransferFunction(diameter_function(P))
