@@ -72,8 +72,9 @@ def run_notebook(path, out_dir, fast: bool = False, timeout: int = 1800) -> list
     return list(dict.fromkeys(written))
 
 
-def reproduce(out_dir="figures", fast: bool = False, notebooks=None, progress=sys.stderr) -> list[dict]:
+def reproduce(out_dir="figures", fast: bool = False, notebooks=None, progress=None) -> list[dict]:
     """Run every notebook, printing one progress line each; return what was written."""
+    progress = progress or sys.stderr
     books = [Path(b) for b in notebooks] if notebooks else find_notebooks()
     if not books:
         raise ShapediamError("no notebooks found under notebooks/")
