@@ -58,11 +58,140 @@ def _turn_is_left(o: np.ndarray, a: np.ndarray, b: np.ndarray) -> bool:
     return cross > ANGLE_TOL * math.hypot(*u) * math.hypot(*v)
 
 
+def _left_turns(loc: np.ndarray) -> np.ndarray:
+    """Vectorised :func:`_turn_is_left` at every vertex of a closed polygon, ``(n,)`` bool."""
+    u = loc - np.roll(loc, 1, axis=0)
+    v = np.roll(loc, -1, axis=0) - loc
+    cross = u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0]
+    return cross > ANGLE_TOL * np.hypot(u[:, 0], u[:, 1]) * np.hypot(v[:, 0], v[:, 1])
+
+
+def _strictly_convex_ccw_local(loc: np.ndarray) -> bool:
+    # Strict left turns everywhere and a total turn of 2 pi: simple and convex.
+    if len(loc) < 3 or not np.all(_left_turns(loc)):
+        return False
+    e = np.roll(loc, -1, axis=0) - loc
+    ang = np.arctan2(e[:, 1], e[:, 0])
+    turn = np.remainder(np.diff(np.append(ang, ang[0])), 2 * math.pi)
+    return bool(abs(turn.sum() - 2 * math.pi) < 1e-6)
+
+
+def _start_at_lowest_left(idx: np.ndarray, pts: np.ndarray) -> np.ndarray:
+    """Rotate a cyclic index list to begin at the smallest (x, then y) vertex."""
+    h = pts[idx]
+    first = int(np.lexsort((h[:, 1], h[:, 0]))[0])
+    return np.roll(idx, -first)
+
+
+def _monotone_chain(srt: np.ndarray) -> list[int]:
+    """Andrew's monotone chain on lexicographically sorted points: indices, CCW.
+
+    The reference implementation (one Python loop per point); used when qhull
+    declines the input, so the tolerance policy decides degeneracy.
+    """
+
+    def chain(seq):
+        out: list[int] = []
+        for i in seq:
+            while len(out) >= 2 and not _turn_is_left(srt[out[-2]], srt[out[-1]], srt[i]):
+                out.pop()
+            out.append(i)
+        return out
+
+    idx = list(range(len(srt)))
+    lower = chain(idx)
+    upper = chain(idx[::-1])
+    return lower[:-1] + upper[:-1]
+
+
+def _drop_collinear(idx: np.ndarray, loc: np.ndarray) -> np.ndarray:
+    """Remove hull vertices that are not strict left turns, until none is left.
+
+    Each pass removes the first vertex of every run of failing vertices (never
+    two neighbours at once, whose removal could change each other's test).
+    """
+    for _ in range(64):
+        if len(idx) < 3:
+            return idx
+        bad = ~_left_turns(loc[idx])
+        if not bad.any():
+            return idx
+        first_of_run = bad & ~np.roll(bad, 1)
+        if not first_of_run.any():  # every vertex fails: collinear input
+            return idx[:0]
+        idx = idx[~first_of_run]
+    # Pathological near-collinear chains: finish one vertex at a time.
+    idx = list(idx)
+    changed = True
+    while changed and len(idx) > 2:
+        changed = False
+        for i in range(len(idx)):
+            if not _turn_is_left(loc[idx[i - 1]], loc[idx[i]], loc[idx[(i + 1) % len(idx)]]):
+                del idx[i]
+                changed = True
+                break
+    return np.asarray(idx, dtype=np.intp)
+
+
+def _hull_indices(pts: np.ndarray) -> tuple[np.ndarray, bool]:
+    """Indices into ``pts`` of the hull vertices (CCW, from the lowest-leftmost).
+
+    Also returns whether ``pts`` already was a strictly convex polygon listed
+    counter-clockwise or clockwise (then every point is a vertex, O(n)).
+    """
+    n = len(pts)
+    if n < 3:
+        raise DegenerateGeometryError(f"a part needs at least three non-collinear points, got {n} point(s)")
+    centre = (pts.min(axis=0) + pts.max(axis=0)) / 2
+    local = pts - centre
+    scale = float(np.max(np.ptp(local, axis=0)))
+    if scale <= 0:
+        raise DegenerateGeometryError("all points coincide: a part needs three non-collinear points")
+    tol = length_tol(scale)
+
+    # Fast path: the input is already a strictly convex polygon, in either order.
+    for idx in (np.arange(n), np.arange(n)[::-1]):
+        loc = local[idx]
+        e = np.roll(loc, -1, axis=0) - loc
+        if _strictly_convex_ccw_local(loc) and not np.any(np.all(np.abs(e) <= tol, axis=1)):
+            return _start_at_lowest_left(np.ascontiguousarray(idx), pts), True
+
+    order = np.lexsort((local[:, 1], local[:, 0]))
+    srt = local[order]
+    # Drop coincident points first: duplicates break the turn test.
+    keep = np.ones(len(srt), bool)
+    keep[1:] = np.any(np.abs(np.diff(srt, axis=0)) > tol, axis=1)
+    order, srt = order[keep], srt[keep]
+    if len(srt) < 3:
+        raise DegenerateGeometryError("the points are collinear: a part needs three non-collinear points")
+    hull = None
+    try:
+        from scipy.spatial import ConvexHull, QhullError
+
+        try:
+            # 2-d qhull lists hull vertices counter-clockwise.
+            hull = np.asarray(ConvexHull(srt).vertices, dtype=np.intp)
+        except (QhullError, ValueError):
+            hull = None
+    except ImportError:  # pragma: no cover - scipy is a dependency
+        hull = None
+    if hull is None:
+        hull = np.asarray(_monotone_chain(srt), dtype=np.intp)
+    hull = _drop_collinear(hull, srt)
+    if len(hull) < 3 or not np.all(_left_turns(srt[hull])):
+        raise DegenerateGeometryError("the points are collinear: a part needs three non-collinear points")
+    return _start_at_lowest_left(order[hull], pts), False
+
+
 def convex_hull(points) -> np.ndarray:
     """Vertices of the convex hull, counter-clockwise, no collinear vertices.
 
-    Andrew's monotone chain on coordinates centred at the bounding-box centre,
-    with the collinearity test of :mod:`shapediam.tolerance` (turning angle).
+    A point set that already is a strictly convex polygon (either order) is
+    recognised in O(n); otherwise qhull (``scipy.spatial.ConvexHull``) on
+    coordinates centred at the bounding-box centre, followed by the
+    collinearity test of :mod:`shapediam.tolerance` (sine of the turning
+    angle) at every vertex; Andrew's monotone chain when qhull declines.
+    The vertices returned are input points, unchanged.
 
     Parameters
     ----------
@@ -80,45 +209,8 @@ def convex_hull(points) -> np.ndarray:
         If the points do not span a region of positive area.
     """
     pts = as_points(points)
-    if len(pts) < 3:
-        raise DegenerateGeometryError(f"a part needs at least three non-collinear points, got {len(pts)} point(s)")
-    centre = (pts.min(axis=0) + pts.max(axis=0)) / 2
-    local = pts - centre
-    scale = float(np.max(np.ptp(local, axis=0)))
-    if scale <= 0:
-        raise DegenerateGeometryError("all points coincide: a part needs three non-collinear points")
-    order = np.lexsort((local[:, 1], local[:, 0]))
-    srt = local[order]
-    # Drop coincident points first: duplicates break the turn test.
-    keep = np.ones(len(srt), bool)
-    keep[1:] = np.any(np.abs(np.diff(srt, axis=0)) > length_tol(scale), axis=1)
-    srt = srt[keep]
-
-    def chain(seq):
-        out: list[np.ndarray] = []
-        for p in seq:
-            while len(out) >= 2 and not _turn_is_left(out[-2], out[-1], p):
-                out.pop()
-            out.append(p)
-        return out
-
-    lower = chain(srt)
-    upper = chain(srt[::-1])
-    hull = np.array(lower[:-1] + upper[:-1])
-    if len(hull) < 3:
-        raise DegenerateGeometryError("the points are collinear: a part needs three non-collinear points")
-    # A final sweep: the chain's wrap-around vertex can still be collinear.
-    changed = True
-    while changed and len(hull) > 3:
-        changed = False
-        for i in range(len(hull)):
-            if not _turn_is_left(hull[i - 1], hull[i], hull[(i + 1) % len(hull)]):
-                hull = np.delete(hull, i, axis=0)
-                changed = True
-                break
-    if len(hull) < 3 or not all(_turn_is_left(hull[i - 1], hull[i], hull[(i + 1) % len(hull)]) for i in range(3)):
-        raise DegenerateGeometryError("the points are collinear: a part needs three non-collinear points")
-    return hull + centre
+    idx, _ = _hull_indices(pts)
+    return pts[idx]
 
 
 def is_strictly_convex_ccw(points) -> bool:
@@ -126,17 +218,7 @@ def is_strictly_convex_ccw(points) -> bool:
     pts = as_points(points)
     if len(pts) < 3:
         return False
-    centre = pts.mean(axis=0)
-    loc = pts - centre
-    n = len(loc)
-    for i in range(n):
-        if not _turn_is_left(loc[i - 1], loc[i], loc[(i + 1) % n]):
-            return False
-    # Strict left turns everywhere and a total turn of 2 pi: simple and convex.
-    e = np.roll(loc, -1, axis=0) - loc
-    ang = np.arctan2(e[:, 1], e[:, 0])
-    turn = np.remainder(np.diff(np.append(ang, ang[0])), 2 * math.pi)
-    return bool(abs(turn.sum() - 2 * math.pi) < 1e-6)
+    return _strictly_convex_ccw_local(pts - pts.mean(axis=0))
 
 
 class Polygon:
@@ -172,11 +254,9 @@ class Polygon:
 
     def __init__(self, points):
         pts = as_points(points)
-        hull = convex_hull(pts)
-        self._hull_used = not (
-            len(pts) == len(hull) and (is_strictly_convex_ccw(pts) or is_strictly_convex_ccw(pts[::-1]))
-        )
-        self._vertices = _readonly(hull)
+        idx, was_convex = _hull_indices(pts)
+        self._hull_used = not was_convex
+        self._vertices = _readonly(pts[idx])
 
     # -- construction helpers ------------------------------------------------
     @classmethod
