@@ -1,0 +1,359 @@
+"""Planner SUBOPTIMAL (Rao & Goldberg, Section 3.5.1) and its on-line strategy.
+
+Two variants share the code:
+
+``variant="paper"`` -- as printed. The graph ``G_eps`` joins diameters within
+  eps; the first reading hashes onto a maximal clique (a connected component,
+  as the paper assumes components are cliques), whose branch diameter is the
+  clique's mean diameter (delta_C of 3.4). A queue of cliques is emptied: pop
+  a clique T, pick an edge with a non-empty R(e) (through Lemma 7: only edges
+  at one vertex are tried), an angle x in R(e), migrate every vertex to
+  ``Gamma_v(phi_v + x)`` (step 4.1; duplicates merged), append x and the new
+  diameter to the vertex's lists A_v, D_v (step 4.2) and split T by the new
+  diameters (two vertices stay together when their diameters are within eps).
+  Sub-cliques of one vertex, or with every R(e) empty, end as leaves.
+
+``variant="package"`` (default) -- the same algorithm made correct for
+  spec.md's reading model. A reading ``D + noise`` with ``|noise| <= eps`` can
+  be within eps of two stable diameters up to ``2 eps`` apart, so the graph
+  joins diameters within ``2 eps``, ``R(e)`` asks for a difference larger than
+  ``2 eps``, and a node gets one branch per distinct diameter (each leading to
+  its group's subtree: a reading within eps of a member is then nearer to some
+  member of the same group than to any member of another group). A grasp must
+  split the set into at least two groups; when the chosen edge's angle does not
+  (a chain of diameters, possible once a group is not a clique), every atom of
+  the set is tried; when no single grasp splits it, a short look-ahead over
+  grasps that only move the hypotheses is tried (sigma-equivalence at one pair
+  of orientations does not survive migration in general, footnote 19). Sets
+  that cannot be split at all end in a leaf naming their parts, which are then
+  reported as sigma-equivalent. It stops as soon as the part is known
+  (footnote 13), not the orientation.
+
+Every returned plan can be checked with :func:`shapediam.verify.verify_plan`.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..errors import InvalidInputError
+from ..graph import PartLibrary, StableDiameterGraph, _atom_interval, _atom_mids, distinct_values, group_by_threshold
+from ..plan import GraspNode, Leaf, Plan
+from . import angles
+
+__all__ = ["plan", "suboptimal", "SuboptimalResult", "run_online", "VARIANTS"]
+
+PI = math.pi
+VARIANTS = ("package", "paper")
+
+
+@dataclass
+class SuboptimalResult:
+    """Everything SUBOPTIMAL computed: the plan, the graph, and the lists A_v, D_v.
+
+    ``lists[v]`` is ``(A_v, D_v)`` for each original vertex v (paper variant;
+    the on-line strategy reads them); ``events`` counts what happened
+    (grasps placed, grasps that failed to partition, look-aheads, stuck sets).
+    """
+
+    plan: Plan
+    graph: StableDiameterGraph
+    lists: dict = field(default_factory=dict)
+    events: dict = field(default_factory=dict)
+    q_prime: int = 0
+
+
+class _Builder:
+    def __init__(self, graph: StableDiameterGraph, variant: str, angle: str, lookahead: int):
+        self.g = graph
+        self.lib: PartLibrary = graph.library
+        self.paper = variant == "paper"
+        self.angle = angle
+        self.lookahead = lookahead
+        self.thr = graph.threshold
+        self.lists = {v.id: ([], []) for v in graph.vertices}
+        self.events = {"grasps": 0, "no_partition": 0, "fallback_atoms": 0, "lookahead": 0, "stuck": 0}
+        self.rot_margin = math.inf
+        self.min_separation = math.inf
+        self.stuck_sets: list[tuple[str, ...]] = []
+
+    # -- the recursion over sets of hypotheses ----------------------------------
+    def resolve(self, T: dict[int, list[int]], path: frozenset = frozenset()):
+        vs = sorted(T)
+        parts = sorted({self.lib.vertices[v].part_index for v in vs})
+        done = len(vs) == 1 if self.paper else len(parts) == 1
+        if done:
+            return self._leaf(vs)
+        choice = self._choose(vs, path | {frozenset(vs)})
+        if choice is None:
+            self.events["stuck"] += 1
+            if len(parts) > 1:
+                self.stuck_sets.append(tuple(self.lib.names[p] for p in parts))
+            return self._leaf(vs)
+        x, half_width, groups_hint = choice
+        self.events["grasps"] += 1
+        self.rot_margin = min(self.rot_margin, half_width)
+        newT: dict[int, list[int]] = {}
+        tgt = {v: int(self.lib.migrate(v, x)) for v in vs}
+        for v in vs:
+            newT.setdefault(tgt[v], []).extend(T[v])
+            for o in T[v]:
+                self.lists[o][0].append(float(x))
+                self.lists[o][1].append(float(self.lib.diameters[tgt[v]]))
+        nv = sorted(newT)
+        dnew = self.lib.diameters[nv]
+        lab = group_by_threshold(dnew, self.thr)
+        if lab.max() > 0:
+            srt = np.sort(dnew)
+            gaps = np.diff(srt)
+            self.min_separation = min(self.min_separation, float(gaps[gaps > self.thr].min()))
+        branches = []
+        for k in range(int(lab.max()) + 1):
+            members = [v for v, l in zip(nv, lab) if l == k]
+            sub = {v: newT[v] for v in members}
+            child = self.resolve(sub, path | {frozenset(vs)})
+            branches.extend(self._labels(members, child))
+        return GraspNode(float(x), tuple(branches))
+
+    def _leaf(self, vs):
+        names = tuple(sorted({self.lib.vertices[v].part for v in vs}, key=self.lib.names.index))
+        ori = tuple((self.lib.vertices[v].part, self.lib.vertices[v].phi) for v in vs)
+        return Leaf(names, ori)
+
+    def _labels(self, members, child):
+        d = self.lib.diameters[members]
+        if self.paper:
+            return [(float(np.mean(distinct_values(d, self.lib.scale))), child)]
+        return [(float(v), child) for v in distinct_values(d, self.lib.scale)]
+
+    # -- choosing the grasp --------------------------------------------------------
+    def _atoms(self, vs):
+        bps = self.lib.atoms(vs)
+        mids = _atom_mids(bps)
+        tab = self.lib.migrate_table(vs, mids)
+        return bps, mids, tab
+
+    def _splits(self, tab_col) -> tuple[bool, float]:
+        d = self.lib.diameters[np.unique(tab_col)]
+        srt = np.sort(d)
+        gaps = np.diff(srt)
+        cut = gaps[gaps > self.thr]
+        return (len(cut) > 0, float(cut.min()) if len(cut) else 0.0)
+
+    def _edge(self, vs):
+        """First edge at the first vertex with a non-empty R (Lemma 7)."""
+        lib = self.lib
+        if self.paper:
+            v0 = vs[0]
+            for w in vs[1:]:
+                r = self.g.resolving_set(v0, w)
+                if r:
+                    return v0, w, r
+            return None
+        # Package: only pairs of different parts need resolving (footnote 13).
+        for i, v0 in enumerate(vs):
+            for w in vs[i + 1:]:
+                if lib.part_of[w] != lib.part_of[v0]:
+                    r = self.g.resolving_set(v0, w)
+                    if r:
+                        return v0, w, r
+        return None
+
+    def _choose(self, vs, path):
+        bps, mids, tab = self._atoms(vs)
+        edge = self._edge(vs)
+        if self.paper:
+            return self._choose_paper(vs, bps, mids, tab, edge)
+        return self._choose_package(vs, bps, mids, tab, edge, path)
+
+    def _choose_paper(self, vs, bps, mids, tab, edge):
+        if edge is None:
+            return None
+        u, w, R = edge
+        iu, iw = vs.index(u), vs.index(w)
+        cands = []
+        for k, x in enumerate(mids):
+            if x in R:
+                a, b = _atom_interval(bps, k) if len(bps) else (0.0, PI)
+                diff = abs(self.lib.diameters[tab[iu, k]] - self.lib.diameters[tab[iw, k]])
+                cands.append(angles.Candidate(a, b, diff, k))
+        if self.angle == "sensor":
+            c = angles.choose(cands, "sensor")
+            if c is None:
+                return None
+            x, half = c.x, c.width / 2
+        else:
+            best = angles.middle_of_largest_run(R.runs())
+            if best is None:
+                return None
+            x0, _ = best
+            run = max(R.runs(), key=lambda r: (r[1] - r[0], -r[0]))
+            x = angles.keep_clear(x0, bps, run)
+            half = _distance_to(bps, x)
+        col = self.lib.migrate_table(vs, [x])[:, 0]
+        if not self._splits(col)[0]:
+            # Lemma 6 promises a partition only for exact equality; with an eps
+            # threshold a chain of diameters can keep T together.
+            self.events["no_partition"] += 1
+            return None
+        return x, half, None
+
+    def _choose_package(self, vs, bps, mids, tab, edge, path):
+        cands_edge, cands_all = [], []
+        for k in range(len(mids)):
+            ok, gap = self._splits(tab[:, k])
+            if not ok:
+                continue
+            a, b = _atom_interval(bps, k) if len(bps) else (0.0, PI)
+            c = angles.Candidate(a, b, gap, k)
+            cands_all.append(c)
+            if edge is not None and mids[k] in edge[2]:
+                cands_edge.append(c)
+        c = angles.choose(cands_edge, self.angle)
+        if c is None:
+            c = angles.choose(cands_all, self.angle)
+            if c is not None:
+                self.events["fallback_atoms"] += 1
+        if c is not None:
+            return c.x, c.width / 2, None
+        # No grasp splits the set: look for one that moves it somewhere that can.
+        first = self._lookahead(vs, path)
+        if first is None:
+            return None
+        self.events["lookahead"] += 1
+        return first
+
+    def _lookahead(self, vs, path):
+        start = frozenset(vs)
+        seen = set(path) | {start}
+        queue = deque([(start, None, 0)])
+        while queue:
+            S, first, depth = queue.popleft()
+            if depth >= self.lookahead:
+                continue
+            Sl = sorted(S)
+            bps, mids, tab = self._atoms(Sl)
+            for k in range(len(mids)):
+                a, b = _atom_interval(bps, k) if len(bps) else (0.0, PI)
+                cand = angles.Candidate(a, b, 0.0)
+                if not cand.usable:
+                    continue
+                nxt = frozenset(int(t) for t in tab[:, k])
+                f = first if first is not None else (cand.x, cand.width / 2, None)
+                if self._splits(tab[:, k])[0]:
+                    return f
+                if nxt in seen:
+                    continue
+                seen.add(nxt)
+                queue.append((nxt, f, depth + 1))
+        return None
+
+
+def _distance_to(bps, x) -> float:
+    if len(bps) == 0:
+        return PI / 2
+    d = np.abs(np.remainder(np.asarray(bps) - x + PI / 2, PI) - PI / 2)
+    return float(d.min())
+
+
+def suboptimal(parts, eps: float, *, variant: str = "package", angle: str = "sensor",
+               first_grasp: float = 0.0, lookahead: int = 3) -> SuboptimalResult:
+    """Run planner SUBOPTIMAL of [1]_, 3.5.1; see the module docstring.
+
+    Parameters
+    ----------
+    parts : list of Part or (name, polygon) pairs, or a PartLibrary
+    eps : float
+        Sensor error bound (> 0).
+    variant : {"package", "paper"}
+    angle : {"sensor", "rotation"}
+        How the angle inside the chosen interval is picked (footnotes 12, 14).
+    first_grasp : float
+        The first grasp's angle (any: it meets the part at a random orientation).
+    lookahead : int
+        Package variant: how many non-splitting grasps to search through when
+        no single grasp splits a set.
+
+    Returns
+    -------
+    SuboptimalResult
+    """
+    if variant not in VARIANTS:
+        raise InvalidInputError(f"variant must be one of {VARIANTS}, got {variant!r}")
+    if angle not in angles.MODES:
+        raise InvalidInputError(f"angle must be one of {angles.MODES}, got {angle!r}")
+    factor = 1.0 if variant == "paper" else 2.0
+    g = StableDiameterGraph(parts, eps, factor=factor)
+    b = _Builder(g, variant, angle, lookahead)
+    lib = g.library
+    branches = []
+    q_prime = 0
+    for comp in g.components:
+        members = sorted(comp)
+        q_prime = max(q_prime, len(members))
+        child = b.resolve({v: [v] for v in members})
+        branches.extend(b._labels(members, child))
+    branches.sort(key=lambda bc: bc[0])
+    root = GraspNode(float(first_grasp), tuple(branches))
+    sig = []
+    for u, v in g.sigma_equivalent_pairs():
+        a, c = g.vertices[u], g.vertices[v]
+        sig.append({"parts": [a.part, c.part], "phi": [a.phi, c.phi]})
+    extras = {
+        "variant": variant,
+        "angle": angle,
+        "threshold": g.threshold,
+        "q_prime": q_prime,
+        "n_vertices": g.n,
+        "sigma_equivalent": sig,
+        "indistinguishable": [list(s) for s in sorted(set(b.stuck_sets))],
+        "margins": {"rotation": None if b.rot_margin == math.inf else b.rot_margin,
+                    "min_separation": None if b.min_separation == math.inf else b.min_separation},
+        "events": dict(b.events),
+    }
+    p = Plan(float(eps), "suboptimal" if variant == "package" else "suboptimal-paper", lib.names, root, extras)
+    return SuboptimalResult(p, g, b.lists, dict(b.events), q_prime)
+
+
+def plan(parts, eps: float, **options) -> Plan:
+    """``plan(parts, eps, **options) -> Plan``: the planner registry's entry point.
+
+    Options are those of :func:`suboptimal`.
+    """
+    return suboptimal(parts, eps, **options).plan
+
+
+def run_online(result: SuboptimalResult, grasp_and_read) -> tuple[list[str], list[int]]:
+    """The (on-line) Grasp Strategy SUBOPTIMAL of [1]_, 3.5.1, as printed.
+
+    ``grasp_and_read(x)`` rotates the gripper by ``x``, squeezes and returns
+    the reading. The first grasp hashes onto the vertices whose stable
+    diameter is within eps of the reading; then, while the candidate set
+    shrinks, the next angle is read off the list A_v of any candidate and the
+    candidates kept are those whose listed diameter is within eps of the new
+    reading. Returns the parts declared and the final candidate vertices.
+    """
+    g, lists = result.graph, result.lists
+    eps = g.eps
+    D = grasp_and_read(0.0)
+    d = g.library.diameters
+    C = [v.id for v in g.vertices if abs(d[v.id] - D) <= eps]
+    i = 0
+    while C:
+        v = C[0]
+        A, Dl = lists[v]
+        if i >= len(A):
+            break
+        D = grasp_and_read(A[i])
+        nxt = [w for w in C if i < len(lists[w][1]) and abs(lists[w][1][i] - D) <= eps]
+        i += 1
+        if len(nxt) == len(C):
+            C = nxt
+            break
+        C = nxt
+    parts = sorted({g.vertices[v].part for v in C}, key=g.library.names.index)
+    return parts, C

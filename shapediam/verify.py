@@ -1,0 +1,264 @@
+"""An exact verifier of grasp plans under spec.md's semantics.
+
+For every part, the first grasp meets the part at any orientation in
+``[0, pi)``, so exactly every step of ``Gamma`` that ``phi + x`` can fall in
+is enumerated (one initial-orientation interval per step). After each grasp
+the true diameter ``D`` is known; a reading is any value in ``[D - eps, D +
+eps]`` and the nearest branch is taken, so every branch whose nearest-diameter
+region (a closed Voronoi cell on the line of readings; ties are counted for
+both sides) meets that interval is followed. Nothing is sampled: a plan
+reported correct is correct for every reading and every initial orientation.
+
+The largest gripper-rotation error a plan survives is the smallest distance,
+over every grasp reached after the first, from ``phi + x`` to a step boundary
+of the part's transfer function: a rotation error below it leaves every
+squeeze outcome unchanged (the squeeze then resets the orientation to a fixed
+point, so errors do not accumulate).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .errors import InvalidInputError
+from .graph import PartLibrary
+from .plan import GraspNode, Leaf, Plan
+
+__all__ = ["VerificationReport", "Failure", "verify_plan", "reading_branches", "noise_tolerance"]
+
+PI = math.pi
+
+
+@dataclass(frozen=True)
+class Failure:
+    """One way the plan goes wrong: a part, where it started, what happened.
+
+    ``trace`` lists, per grasp, ``{"grasp", "phi", "diameter", "branch"}``:
+    the relative rotation, the orientation after the squeeze, the true
+    diameter, and the branch diameter followed. ``reached`` is the leaf's
+    part list (or the reason the walk stopped).
+    """
+
+    part: str
+    initial_interval: tuple[float, float]
+    trace: tuple[dict, ...]
+    reached: tuple[str, ...]
+    reason: str
+
+    def to_json(self) -> dict:
+        return {"part": self.part, "initial_interval": [float(self.initial_interval[0]), float(self.initial_interval[1])],
+                "readings": [t["diameter"] for t in self.trace], "trace": list(self.trace),
+                "reached": list(self.reached), "reason": self.reason}
+
+
+@dataclass
+class VerificationReport:
+    """What :func:`verify_plan` found.
+
+    Attributes
+    ----------
+    correct : bool
+    failures : list of Failure (at most ``max_failures`` kept; ``n_failures`` counts all)
+    max_grasps : int
+        Most grasps on any reachable path (the first included).
+    mean_grasps : float
+        Mean over parts of the noise-free path length, each part's initial
+        steps weighted by their width (a uniformly random initial orientation).
+    rotation_margin : float or None
+        Largest gripper-rotation error survived (None: no grasp after the first).
+    shared_leaves : list of tuple of str
+        Reachable leaves naming several parts.
+    """
+
+    correct: bool
+    failures: list = field(default_factory=list)
+    n_failures: int = 0
+    max_grasps: int = 0
+    mean_grasps: float = 0.0
+    rotation_margin: float | None = None
+    shared_leaves: list = field(default_factory=list)
+    n_paths: int = 0
+    eps: float = 0.0
+
+    def to_json(self) -> dict:
+        return {"correct": self.correct, "max_grasps": self.max_grasps, "mean_grasps": self.mean_grasps,
+                "rotation_margin": self.rotation_margin, "eps": self.eps, "paths": self.n_paths,
+                "shared_leaves": [list(s) for s in self.shared_leaves],
+                "n_failures": self.n_failures, "failures": [f.to_json() for f in self.failures]}
+
+
+def reading_branches(node: GraspNode, diameter: float, eps: float) -> list[int]:
+    """Indices of the branches some reading in ``[D - eps, D + eps]`` selects.
+
+    ``GraspNode.choose`` takes the nearest branch diameter, the first one on
+    a tie, so of equal branch diameters only the first is ever chosen. The
+    region of branch value ``L`` is the closed cell between the midpoints to
+    its neighbours.
+    """
+    vals = [b[0] for b in node.branches]
+    first: dict[float, int] = {}
+    for i, v in enumerate(vals):
+        first.setdefault(v, i)
+    uniq = sorted(first)
+    lo, hi = diameter - eps, diameter + eps
+    out = []
+    for k, v in enumerate(uniq):
+        left = -math.inf if k == 0 else (uniq[k - 1] + v) / 2
+        right = math.inf if k == len(uniq) - 1 else (v + uniq[k + 1]) / 2
+        if hi >= left and lo <= right:
+            out.append(first[v])
+    return sorted(out)
+
+
+def verify_plan(parts, plan: Plan, eps: float | None = None, max_failures: int = 50,
+                check_shared: bool = True) -> VerificationReport:
+    """Check a plan for every part, initial orientation and reading.
+
+    Parameters
+    ----------
+    parts : list of Part or (name, polygon) pairs, or a PartLibrary
+        Must include every part the plan names.
+    plan : Plan
+    eps : float, optional
+        Sensor error bound; default the plan's own ``eps``.
+    max_failures : int
+        How many failures to keep in the report (all are counted).
+    check_shared : bool
+        Also fail a leaf naming parts that are not sigma-equivalent under the
+        reading model (some pair of their stable orientations with an empty
+        resolving set at threshold ``2 eps``): otherwise a single leaf naming
+        every part would pass.
+
+    Returns
+    -------
+    VerificationReport
+    """
+    eps = plan.eps if eps is None else float(eps)
+    if not (math.isfinite(eps) and eps > 0):
+        raise InvalidInputError(f"eps must be > 0, got {eps}")
+    lib = parts if isinstance(parts, PartLibrary) else PartLibrary(parts)
+    index = {n: i for i, n in enumerate(lib.names)}
+    missing = [p for p in plan.parts if p not in index]
+    if missing:
+        raise InvalidInputError(f"the plan names part(s) not in the parts file: {missing}")
+    extra = [n for n in lib.names if n not in plan.parts]
+    if extra:
+        raise InvalidInputError(f"the parts file has part(s) the plan does not know: {extra}")
+
+    rep = VerificationReport(correct=True, eps=eps)
+    margin = [math.inf]
+    shared: set[tuple[str, ...]] = set()
+    mean_parts = []
+
+    for name in plan.parts:
+        tf = lib.transfer[index[name]]
+
+        def fail(interval, trace, reached, reason):
+            rep.n_failures += 1
+            rep.correct = False
+            if len(rep.failures) < max_failures:
+                rep.failures.append(Failure(name, interval, tuple(trace), tuple(reached), reason))
+
+        def walk(node, phi, trace, interval, depth):
+            if isinstance(node, Leaf):
+                rep.n_paths += 1
+                rep.max_grasps = max(rep.max_grasps, depth)
+                if len(node.parts) > 1:
+                    shared.add(tuple(sorted(node.parts)))
+                if name not in node.parts:
+                    fail(interval, trace, node.parts, "wrong leaf")
+                return
+            theta = phi + node.grasp
+            s = int(tf.step_index(theta))
+            b0 = tf.boundaries[s]
+            b1 = tf.step_ends[s]
+            t = float(np.remainder(theta - b0, PI))
+            margin[0] = min(margin[0], t, float(b1 - b0) - t)
+            walk_after(node, s, trace, interval, depth + 1)
+
+        def walk_after(node, s, trace, interval, depth):
+            z, D = float(tf.fixed_points[s]), float(tf.step_diameters[s])
+            for i in reading_branches(node, D, eps):
+                step = {"grasp": float(node.grasp), "phi": z, "diameter": D, "branch": float(node.branches[i][0])}
+                walk(node.branches[i][1], z, trace + [step], interval, depth)
+
+        root = plan.root
+        if isinstance(root, Leaf):
+            walk(root, 0.0, [], (0.0, PI), 0)
+            mean_parts.append(0.0)
+            continue
+        x0 = root.grasp
+        lengths = []
+        for s in range(tf.n_steps):
+            a = float(np.remainder(tf.boundaries[s] - x0, PI))
+            w = float(tf.step_ends[s] - tf.boundaries[s])
+            walk_after(root, s, [], (a, a + w), 1)
+            lengths.append((w, _noise_free_length(root, s, tf)))
+        mean_parts.append(sum(w * k for w, k in lengths) / PI)
+
+    rep.mean_grasps = float(np.mean(mean_parts))
+    rep.rotation_margin = None if margin[0] == math.inf else float(margin[0])
+    rep.shared_leaves = sorted(shared)
+    if check_shared and shared:
+        _check_shared(lib, index, shared, eps, rep, fail_cls=Failure, max_failures=max_failures)
+    return rep
+
+
+def _noise_free_length(root: GraspNode, s: int, tf) -> int:
+    node, k = root, 1
+    while True:
+        node = node.choose(float(tf.step_diameters[s]))
+        if isinstance(node, Leaf):
+            return k
+        s = int(tf.step_index(float(tf.fixed_points[s]) + node.grasp))
+        k += 1
+
+
+def _check_shared(lib, index, shared, eps, rep, fail_cls, max_failures):
+    for leaf in shared:
+        for i, a in enumerate(leaf):
+            for b in leaf[i + 1:]:
+                if not _sigma_equivalent_somewhere(lib, index[a], index[b], 2 * eps):
+                    rep.correct = False
+                    rep.n_failures += 1
+                    if len(rep.failures) < max_failures:
+                        rep.failures.append(fail_cls(a, (0.0, PI), (), leaf,
+                                                     f"leaf names {a!r} and {b!r}, which are not sigma-equivalent"))
+
+
+def _sigma_equivalent_somewhere(lib: PartLibrary, pa: int, pb: int, threshold: float) -> bool:
+    va = range(lib.offsets[pa], lib.offsets[pa] + lib.transfer[pa].n_steps)
+    vb = range(lib.offsets[pb], lib.offsets[pb] + lib.transfer[pb].n_steps)
+    return any(not lib.resolving_set(u, v, threshold) for u in va for v in vb
+               if abs(lib.diameters[u] - lib.diameters[v]) <= threshold)
+
+
+def noise_tolerance(parts, plan: Plan, rel: float = 1e-6) -> float:
+    """Largest sensor error bound under which the plan is still correct.
+
+    Correctness is monotone in eps (a larger bound only adds branches), so
+    bisection on :func:`verify_plan` finds it; returns 0.0 when the plan fails
+    already at a vanishing eps.
+    """
+    lib = parts if isinstance(parts, PartLibrary) else PartLibrary(parts)
+
+    def ok(e):
+        return verify_plan(lib, plan, eps=e, max_failures=0, check_shared=False).correct
+
+    lo, hi = 0.0, lib.scale
+    if ok(hi):
+        return hi
+    tiny = plan.eps * rel
+    if not ok(tiny):
+        return 0.0
+    lo = tiny
+    while hi - lo > rel * max(plan.eps, lo):
+        mid = (lo + hi) / 2
+        if ok(mid):
+            lo = mid
+        else:
+            hi = mid
+    return lo
