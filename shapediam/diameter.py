@@ -129,13 +129,30 @@ class DiameterFunction:
         """t at each transition, ``(Z,)`` float."""
         return self._t if self._t is not None else self.slope_jumps
 
+    def _phases(self):
+        """Phases ``x = phi_j + alpha`` of the pieces after and before each transition.
+
+        Wrapped to ``(-pi, pi]``; the crest of a piece sits where its phase is
+        0, so the sign of ``x`` says on which side of the transition the crest
+        lies. For a valid function ``cos(x) > 0``.
+        """
+        phi, a = self._phi, self._alpha
+        prev = np.roll(np.arange(self.Z), 1)
+        at = phi.copy()
+        at[0] += PI
+        wrap = lambda x: PI - np.remainder(PI - x, 2 * PI)  # noqa: E731  (-pi, pi]
+        return wrap(at + a[prev]), wrap(phi + a)
+
     @cached_property
     def _kind(self) -> np.ndarray:
-        # 0 = minimum, 1 = kink, 2 = maximum at a transition (never for a polygon)
-        left, right = self._slopes()
-        tol = REL_TOL * self.scale
-        left_rising = left >= -tol  # a zero slope is a crest: lower to the left
-        right_rising = right > tol  # a zero slope is a crest: lower to the right
+        # 0 = minimum, 1 = kink, 2 = maximum at a transition (never for a polygon).
+        # Decided on the crest positions with ANGLE_TOL, the same rule that
+        # places interior maxima, so that every piece whose crest counts as a
+        # maximum rises out of its start and falls into its end: minima and
+        # maxima alternate by construction.
+        x_left, x_right = self._phases()
+        left_rising = x_left <= ANGLE_TOL  # a crest at (or within tol of) phi_j: lower to the left
+        right_rising = x_right < -ANGLE_TOL  # crest strictly to the right
         kind = np.ones(self.Z, int)
         kind[~left_rising & right_rising] = 0
         kind[left_rising & ~right_rising] = 2
@@ -158,10 +175,13 @@ class DiameterFunction:
 
     @cached_property
     def _interior_maxima(self):
-        # The crest of piece j sits where phi + alpha_j = 0 (mod 2 pi).
-        start = self._phi
-        crest = start + mod_2pi(-self._alpha - start)
-        inside = (crest > start + ANGLE_TOL) & (crest < self.ends - ANGLE_TOL)
+        # The crest of piece j sits where its phase phi + alpha_j is 0; it is
+        # inside the piece when the phase rises through 0 with ANGLE_TOL to
+        # spare at both ends (the rule _kind uses at the transitions).
+        x_left, x_right = self._phases()
+        end_phase = np.roll(x_left, -1)
+        inside = (x_right < -ANGLE_TOL) & (end_phase > ANGLE_TOL)
+        crest = self._phi - x_right
         return np.remainder(crest[inside], PI), self._l[inside]
 
     @cached_property
@@ -223,6 +243,16 @@ class DiameterFunction:
         # = (-1)^k cos(.), so we add k pi to the phase.
         start = self._phi[j]
         return np.floor((x - start) / PI) * -1.0
+
+    def integral(self) -> float:
+        """The integral of ``d`` over one period, in closed form.
+
+        ``2 l_j cos((s + e)/2 + alpha_j) sin((e - s)/2)`` per cyclic piece
+        ``[s, e)`` (the product form keeps short pieces accurate). Cauchy's
+        formula (remark after Theorem 2 of [1]_) says it is the perimeter.
+        """
+        s, e = self._phi, self.ends
+        return float(np.sum(2 * self._l * np.cos((s + e) / 2 + self._alpha) * np.sin((e - s) / 2)))
 
     # -- the spec's piece list ------------------------------------------------------
     @cached_property
