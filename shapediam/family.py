@@ -1,0 +1,558 @@
+"""Every polygon with a given diameter function (Rao & Goldberg, Theorem 3).
+
+Two constructions, both kept:
+
+* :func:`theorem3_construction` -- the proof of Theorem 3 of [1]_: at a maximum
+  of ``d`` the antipodal vertices A (lower jaw) and C (upper jaw) and their
+  four edges CB, AB*, AD*, CD; points F' on CB and E' on AB* are chosen, the
+  cut-off pieces BF' and B*E' reappear parallel at A and at C (AH', CG'), and
+  the edges along AD* and DC are split so that the polygon still closes
+  (points B', B*', D', D*'); the two chains between are translated. Where the
+  proof's vertex order is not convex it sorts the faces by orientation
+  (its "convexity repair"), which is what building the polygon from its edge
+  vectors does.
+* :class:`PolygonFamily` -- the complete family. By Theorem 2 of [1]_ a
+  convex polygon has diameter function ``d`` exactly when at each transition
+  ``phi_j`` its edges along ``phi_j`` and ``phi_j + pi`` have lengths
+  ``a_j, t_j - a_j >= 0`` and the edges close:
+  ``sum_j (2 a_j - t_j) u_j = 0``. The parameters ``a`` form the convex
+  polytope ``{a in prod [0, t_j] : U a = U t / 2}`` of dimension ``Z - 2``
+  (its centre ``a = t/2``, the centrally symmetric member, is interior to the
+  box). Parallelograms (``Z = 2``) are the only unique case.
+
+References
+----------
+.. [1] A. S. Rao and K. Y. Goldberg, "Shape from Diameter", 1993.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+
+from .diameter import DiameterFunction, diameter_function
+from .errors import InvalidInputError, UniqueFamilyError
+from .polygon import Polygon
+from .tolerance import ANGLE_TOL, REL_TOL, length_tol
+
+__all__ = [
+    "PolygonFamily",
+    "Theorem3Construction",
+    "theorem3_construction",
+    "is_family_member",
+    "distinct_polygons",
+]
+
+_MAX_EXTREME_Z = 14
+
+
+def _ro(a) -> np.ndarray:
+    a = np.array(a, dtype=float)
+    a.setflags(write=False)
+    return a
+
+
+class PolygonFamily:
+    """All convex polygons with one diameter function, as a polytope.
+
+    Parameters
+    ----------
+    phi : (Z,) float
+        Transition orientations in ``[0, pi)``, increasing.
+    t : (Z,) float
+        Perimeters ``t(phi_j) > 0``.
+
+    Attributes
+    ----------
+    dimension : int
+        ``Z - 2``.
+
+    Raises
+    ------
+    UniqueFamilyError
+        For ``Z = 2``: only the parallelogram has this diameter function.
+    InvalidInputError
+        Fewer than two orientations or a non-positive perimeter.
+
+    Notes
+    -----
+    A member is given by ``a`` (``(Z,)`` float): the length of its edge with
+    direction ``phi_j`` (the other edge at that orientation, with direction
+    ``phi_j + pi``, has length ``t_j - a_j``). Implements the parameterisation
+    implied by Theorem 2 of [1]_.
+    """
+
+    def __init__(self, phi, t):
+        phi = np.asarray(phi, float)
+        t = np.asarray(t, float)
+        if phi.ndim != 1 or phi.shape != t.shape or len(phi) < 2:
+            raise InvalidInputError("a family needs at least two orientations with one perimeter each")
+        if not (np.all(np.isfinite(phi)) and np.all(np.isfinite(t))) or np.any(t <= 0):
+            raise InvalidInputError("orientations must be finite and perimeters positive")
+        order = np.argsort(np.remainder(phi, math.pi))
+        self._phi = _ro(np.remainder(phi, math.pi)[order])
+        self._t = _ro(t[order])
+        if len(self._phi) == 2:
+            raise UniqueFamilyError(
+                "a parallelogram's diameter function (two transitions) has exactly one polygon: "
+                "no other member exists (Rao & Goldberg call it trivial)")
+        self._U = _ro(np.column_stack([np.cos(self._phi), np.sin(self._phi)]))
+
+    @classmethod
+    def from_diameter(cls, d: DiameterFunction) -> "PolygonFamily":
+        return cls(d.transitions, d.perimeters)
+
+    @classmethod
+    def from_polygon(cls, polygon) -> "PolygonFamily":
+        P = polygon if isinstance(polygon, Polygon) else Polygon(polygon)
+        return cls.from_diameter(diameter_function(P))
+
+    # -- the polytope -------------------------------------------------------------------------
+    @property
+    def phi(self) -> np.ndarray:
+        return self._phi
+
+    @property
+    def t(self) -> np.ndarray:
+        return self._t
+
+    @property
+    def Z(self) -> int:
+        return len(self._phi)
+
+    @property
+    def dimension(self) -> int:
+        return self.Z - 2
+
+    @property
+    def scale(self) -> float:
+        return float(self._t.sum() / 2)
+
+    @cached_property
+    def _rhs(self) -> np.ndarray:
+        return _ro(self._U.T @ self._t / 2)
+
+    @cached_property
+    def null_basis(self) -> np.ndarray:
+        """Orthonormal basis of ``{y : U^T y = 0}``, ``(Z, Z - 2)`` float."""
+        _, _, vt = np.linalg.svd(self._U.T)
+        return _ro(vt[2:].T)
+
+    @property
+    def centre(self) -> np.ndarray:
+        """``a = t / 2``: the centrally symmetric member's parameters."""
+        return _ro(self._t / 2)
+
+    def is_feasible(self, a) -> bool:
+        """``a`` is in the polytope (bounds and closure, tolerance policy)."""
+        a = np.asarray(a, float)
+        tol = length_tol(self.scale)
+        if a.shape != (self.Z,) or np.any(a < -tol) or np.any(a > self._t + tol):
+            return False
+        return bool(np.hypot(*(self._U.T @ a - self._rhs)) <= tol * self.Z)
+
+    def member(self, a) -> Polygon:
+        """The polygon with parameters ``a``.
+
+        Edge vectors ``a_j u_j`` then ``-(t_j - a_j) u_j``, which is already
+        counter-clockwise angle order; zero-length edges vanish.
+        """
+        a = np.asarray(a, float)
+        if not self.is_feasible(a):
+            raise InvalidInputError("parameters outside the family polytope")
+        a = np.clip(a, 0.0, self._t)
+        vec = np.vstack([a[:, None] * self._U, -(self._t - a)[:, None] * self._U])
+        keep = np.hypot(vec[:, 0], vec[:, 1]) > length_tol(self.scale)
+        vec = vec[keep]
+        vec[-1] -= vec.sum(axis=0)  # remove the float residual of the closure
+        pts = np.vstack([[0.0, 0.0], np.cumsum(vec, axis=0)[:-1]])
+        return Polygon(pts)
+
+    def params_of(self, polygon) -> np.ndarray:
+        """The ``a`` of a polygon with this diameter function, ``(Z,)`` float.
+
+        Raises
+        ------
+        InvalidInputError
+            If the polygon's edges do not fit the family's orientations.
+        """
+        P = polygon if isinstance(polygon, Polygon) else Polygon(polygon)
+        a = np.zeros(self.Z)
+        for e, L in zip(P.edges, P.edge_lengths):
+            j, forward = self._slot(e)
+            if j < 0:
+                raise InvalidInputError("polygon has an edge orientation not in the family")
+            if forward:
+                a[j] += L
+        return _ro(a)
+
+    def _slot(self, e) -> tuple:
+        """(orientation index, whether ``e`` points along ``phi_j``) of an edge vector."""
+        ang = math.atan2(e[1], e[0])
+        diff = np.remainder(ang - self._phi + math.pi, 2 * math.pi) - math.pi  # in [-pi, pi)
+        line = np.abs(np.remainder(diff + math.pi / 2, math.pi) - math.pi / 2)
+        j = int(np.argmin(line))
+        if line[j] > 1e3 * ANGLE_TOL:
+            return -1, False
+        return j, bool(abs(diff[j]) < math.pi / 2)
+
+    def centrally_symmetric(self) -> Polygon:
+        """The member with ``a = t / 2``: every edge has an equal parallel twin."""
+        return self.member(self.centre)
+
+    # -- sampling ----------------------------------------------------------------------------------
+    def _chord(self, y, direc):
+        """Range of s with ``0 <= centre + N (y + s direc) <= t``."""
+        N = self.null_basis
+        a = self.centre + N @ y
+        da = N @ direc
+        lo, hi = -np.inf, np.inf
+        with np.errstate(divide="ignore", invalid="ignore"):
+            s1 = (0.0 - a) / da
+            s2 = (self._t - a) / da
+        pos, neg = da > 1e-15, da < -1e-15
+        if np.any(pos):
+            lo = max(lo, float(np.max(s1[pos])))
+            hi = min(hi, float(np.min(s2[pos])))
+        if np.any(neg):
+            lo = max(lo, float(np.max(s2[neg])))
+            hi = min(hi, float(np.min(s1[neg])))
+        return lo, hi
+
+    @cached_property
+    def _bounding_box(self):
+        from scipy.optimize import linprog
+
+        N = self.null_basis
+        k = N.shape[1]
+        A = np.vstack([N, -N])
+        b = np.concatenate([self._t - self.centre, self.centre])
+        lo, hi = np.zeros(k), np.zeros(k)
+        for i in range(k):
+            c = np.zeros(k)
+            c[i] = 1.0
+            lo[i] = linprog(c, A_ub=A, b_ub=b, bounds=[(None, None)] * k, method="highs").fun
+            hi[i] = -linprog(-c, A_ub=A, b_ub=b, bounds=[(None, None)] * k, method="highs").fun
+        return lo, hi
+
+    def sample_params(self, count: int, seed=None, method: str = "auto") -> np.ndarray:
+        """``count`` parameter vectors drawn uniformly from the polytope, ``(count, Z)``.
+
+        ``method="rejection"`` is exactly uniform (uniform points of the
+        polytope's bounding box in the ``Z - 2`` null-space coordinates, kept
+        when inside); ``"hit-and-run"`` is the Markov chain (asymptotically
+        uniform) for higher dimensions; ``"auto"`` uses rejection up to
+        dimension 5.
+        """
+        if count < 0:
+            raise InvalidInputError(f"count must be >= 0, got {count}")
+        rng = np.random.default_rng(seed)
+        k = self.dimension
+        if method == "auto":
+            method = "rejection" if k <= 5 else "hit-and-run"
+        N = self.null_basis
+        out = []
+        if method == "rejection":
+            lo, hi = self._bounding_box
+            tries = 0
+            while len(out) < count:
+                ys = rng.uniform(lo, hi, size=(max(64, 4 * count), k))
+                a = self.centre + ys @ N.T
+                ok = np.all((a >= 0) & (a <= self._t), axis=1)
+                out.extend(a[ok][: count - len(out)])
+                tries += 1
+                if tries > 10000:
+                    raise InvalidInputError("rejection sampling failed; use method='hit-and-run'")
+        elif method == "hit-and-run":
+            y = np.zeros(k)
+            burn, thin = 50 * k, 5 * k
+            step = 0
+            while len(out) < count:
+                d = rng.normal(size=k)
+                d /= np.linalg.norm(d)
+                lo_s, hi_s = self._chord(y, d)
+                y = y + rng.uniform(lo_s, hi_s) * d
+                step += 1
+                if step > burn and step % thin == 0:
+                    out.append(np.clip(self.centre + N @ y, 0.0, self._t))
+        else:
+            raise InvalidInputError(f"unknown sampling method {method!r}")
+        return _ro(np.array(out).reshape(count, self.Z))
+
+    def sample(self, count: int, seed=None, method: str = "auto") -> list:
+        """``count`` distinct member polygons drawn from the polytope."""
+        polys: list = []
+        rng = np.random.default_rng(seed)
+        while len(polys) < count:
+            for a in self.sample_params(count - len(polys), seed=rng, method=method):
+                P = self.member(a)
+                if all(not _same_polygon(P, Q) for Q in polys):
+                    polys.append(P)
+        return polys
+
+    # -- extreme members ------------------------------------------------------------------------------
+    def extreme_params(self) -> np.ndarray:
+        """Vertices of the polytope, ``(V, Z)`` float.
+
+        A vertex has at least ``Z - 2`` coordinates at a bound (0 or ``t_j``);
+        the other two follow from the closure (two equations). Every choice of
+        the two free coordinates and of the bounds is tried: ``C(Z, 2) 2^(Z-2)``
+        small linear solves, so ``Z <= 14``.
+        """
+        Z = self.Z
+        if Z > _MAX_EXTREME_Z:
+            raise InvalidInputError(f"listing extreme members needs Z <= {_MAX_EXTREME_Z}, got {Z}")
+        tol = length_tol(self.scale)
+        found = []
+        U, t, rhs = self._U, self._t, self._rhs
+        for i, j in itertools.combinations(range(Z), 2):
+            others = [k for k in range(Z) if k not in (i, j)]
+            M = U[[i, j]].T
+            if abs(np.linalg.det(M)) < 1e-12:
+                continue
+            bits = np.array(list(itertools.product([0.0, 1.0], repeat=len(others)))).reshape(-1, len(others))
+            fixed = bits * t[others]
+            r = rhs[None, :] - fixed @ U[others]
+            sol = np.linalg.solve(M, r.T).T
+            ok = (sol[:, 0] >= -tol) & (sol[:, 0] <= t[i] + tol) & (sol[:, 1] >= -tol) & (sol[:, 1] <= t[j] + tol)
+            for f, s in zip(fixed[ok], sol[ok]):
+                a = np.empty(Z)
+                a[others] = f
+                a[i], a[j] = s
+                found.append(np.clip(a, 0.0, t))
+        if not found:
+            return _ro(np.zeros((0, Z)))
+        arr = np.array(found)
+        key = np.round(arr / max(self.scale, 1e-300) / (1e3 * REL_TOL)).astype(np.int64)
+        _, idx = np.unique(key, axis=0, return_index=True)
+        return _ro(arr[np.sort(idx)])
+
+    def extreme_members(self) -> list:
+        return [self.member(a) for a in self.extreme_params()]
+
+    def minimal_params(self) -> np.ndarray:
+        """Extreme points with every ``a_j`` in ``{0, t_j}``: the minimal polygons."""
+        E = self.extreme_params()
+        tol = length_tol(self.scale) * 10
+        at_bound = (np.abs(E) <= tol) | (np.abs(E - self._t) <= tol)
+        return _ro(E[np.all(at_bound, axis=1)])
+
+
+def _same_polygon(P: Polygon, Q: Polygon) -> bool:
+    """Equal up to translation (within the tolerance policy)."""
+    if P.n != Q.n:
+        return False
+    scale = max(P.size, Q.size)
+    a = P.vertices - P.vertices.min(axis=0)
+    b = Q.vertices - Q.vertices.min(axis=0)
+    for k in range(P.n):
+        if np.all(np.abs(a - np.roll(b, k, axis=0)) <= 1e3 * REL_TOL * scale):
+            return True
+    return False
+
+
+def distinct_polygons(polys) -> bool:
+    """No two of the polygons equal up to translation."""
+    polys = list(polys)
+    return all(not _same_polygon(polys[i], polys[j]) for i in range(len(polys)) for j in range(i + 1, len(polys)))
+
+
+def is_family_member(polygon, d: DiameterFunction) -> bool:
+    """Convex, and with diameter function ``d`` within the tolerance policy.
+
+    Checks Theorem 2's ``(Phi, t)`` and the exact pieces (both from
+    :mod:`shapediam.reconstruction`).
+    """
+    from .reconstruction import pieces_agree, same_phi_t
+
+    P = polygon if isinstance(polygon, Polygon) else Polygon(polygon)
+    if P.hull_used:
+        return False
+    dP = diameter_function(P)
+    scale = max(dP.scale, d.scale)
+    return same_phi_t(dP.transitions, dP.perimeters, d.transitions, d.perimeters, scale) and pieces_agree(dP, d)
+
+
+# -- the proof's construction ---------------------------------------------------------------------
+@dataclass(frozen=True)
+class Theorem3Construction:
+    """Result of :func:`theorem3_construction`.
+
+    Attributes
+    ----------
+    polygon : Polygon or None
+        P', or None when the chosen F', E' ask the split edges for more than
+        their length (``feasible`` False).
+    feasible : bool
+    case : str
+        Which pair of edges was cut freely: ``"paper"`` (CB and AB*, the
+        proof's case), ``"mirror"`` (CD, AD*), ``"at-C"`` (CB, CD), ``"at-A"``
+        (AB*, AD*) or ``"shared"`` (A and C joined by an edge).
+    moved : dict
+        Length moved to the twin, per edge name.
+    points : dict or None
+        The proof's labelled points (paper case only), ``(2,)`` float each.
+    lengths : dict or None
+        ``|H'D*'| + |B'F'|`` against ``|AD*|`` and ``|G'D'| + |E'B*'|``
+        against ``|DC|`` (paper case only).
+    repaired : bool or None
+        True when the proof's vertex order was not convex and the faces were
+        sorted by orientation instead.
+    """
+
+    polygon: Polygon | None
+    feasible: bool
+    case: str
+    moved: dict
+    points: dict | None
+    lengths: dict | None
+    repaired: bool | None
+
+
+def _unit(v):
+    return v / np.hypot(*v)
+
+
+def _in_cone(x, a, b) -> bool:
+    """x in the cone spanned by a and b (angle less than pi)."""
+    M = np.column_stack([a, b])
+    if abs(np.linalg.det(M)) < 1e-12:
+        return False
+    c = np.linalg.solve(M, x)
+    return bool(np.all(c >= -1e-12))
+
+
+def theorem3_construction(polygon, f1: float = 0.5, f2: float = 0.5) -> Theorem3Construction:
+    """The construction in the proof of Theorem 3 of [1]_ (Fig. 6).
+
+    Parameters
+    ----------
+    polygon : Polygon
+        P, not a parallelogram.
+    f1, f2 : float in [0, 1]
+        Fractions of the two freely cut edges moved to their twins. In the
+        paper's case ``f1 = |BF'| / |CB|`` (F' on CB) and
+        ``f2 = |E'B*| / |AB*|`` (E' on AB*).
+
+    Notes
+    -----
+    At a maximum of ``d`` one edge of A and C lies in each open quadrant of
+    the frame with the jaws horizontal; the two edges cut freely must lie in
+    the cone of the reversed other two, so that the compensating splits are
+    non-negative. The proof's WLOG ordering is the case where CB and AB* do;
+    otherwise one of the three other pairs does ("treated similarly"). The
+    proof says F', E' can be arbitrary; the compensating lengths can exceed
+    the edges they are cut from, in which case ``feasible`` is False.
+    """
+    P = polygon if isinstance(polygon, Polygon) else Polygon(polygon)
+    fam = PolygonFamily.from_polygon(P)  # raises for parallelograms
+    if not (0 <= f1 <= 1 and 0 <= f2 <= 1):
+        raise InvalidInputError("f1 and f2 must lie in [0, 1]")
+    d = diameter_function(P)
+    psi = float(d.maxima[0])
+    nrm = np.array([-math.sin(psi), math.cos(psi)])
+    V = P.vertices
+    n = P.n
+    h = V @ nrm
+    ia, ic = int(np.argmin(h)), int(np.argmax(h))
+    A, C = V[ia], V[ic]
+    iBs, iB = (ia + 1) % n, (ic - 1) % n  # B* after A, B before C (counter-clockwise)
+    iD, iDs = (ic + 1) % n, (ia - 1) % n
+    E = P.edges
+    edges = {"AB*": ia, "CB": iB, "CD": ic, "AD*": iDs}  # edge index i runs V[i] -> V[i+1]
+    vec = {k: E[i] for k, i in edges.items()}
+    length = {k: float(P.edge_lengths[i]) for k, i in edges.items()}
+    a = np.array(fam.params_of(P), float)
+
+    def move(edge_name, s):
+        # moving s from an edge to its antiparallel twin changes a at its orientation
+        j, forward = fam._slot(vec[edge_name])
+        a[j] += -s if forward else s
+
+    shared = len(set(edges.values())) < 4
+    if shared:
+        # A and C are joined by an edge (always so for a triangle): cut it and
+        # split the two edges of the other side.
+        if edges["AB*"] == edges["CB"]:
+            free, comp = "AB*", ("AD*", "CD")
+        else:
+            free, comp = "AD*", ("AB*", "CB")
+        s_free = f1 * length[free]
+        M = np.column_stack([_unit(vec[comp[0]]), _unit(vec[comp[1]])])
+        s = np.linalg.solve(M, -s_free * _unit(vec[free]))
+        moved = {free: s_free, comp[0]: float(s[0]), comp[1]: float(s[1])}
+        case = "shared"
+    else:
+        configs = [("paper", ("CB", "AB*"), ("AD*", "CD")), ("mirror", ("CD", "AD*"), ("CB", "AB*")),
+                   ("at-C", ("CB", "CD"), ("AB*", "AD*")), ("at-A", ("AB*", "AD*"), ("CB", "CD"))]
+        for case, fr, comp in configs:
+            neg = [-_unit(vec[c]) for c in comp]
+            if all(_in_cone(_unit(vec[x]), *neg) for x in fr):
+                break
+        s_free = (f1 * length[fr[0]], f2 * length[fr[1]])
+        target = s_free[0] * _unit(vec[fr[0]]) + s_free[1] * _unit(vec[fr[1]])
+        M = np.column_stack([-_unit(vec[comp[0]]), -_unit(vec[comp[1]])])
+        s = np.linalg.solve(M, target)
+        moved = {fr[0]: s_free[0], fr[1]: s_free[1], comp[0]: float(s[0]), comp[1]: float(s[1])}
+    tol = length_tol(P.size)
+    feasible = all(-tol <= moved[k] <= length[k] + tol for k in moved)
+    if feasible:
+        for k, s_k in moved.items():
+            move(k, s_k)
+    poly = fam.member(np.clip(a, 0, fam.t)) if feasible else None
+
+    points = lengths = repaired = None
+    if not shared and case == "paper" and feasible:
+        B, Bs, D, Ds = V[iB], V[iBs], V[iD], V[iDs]
+        u3, u4 = _unit(vec["AD*"]), _unit(vec["CD"])  # D*A and CD directions
+        mu, nu = moved["AD*"], moved["CD"]
+        F = B + f1 * (C - B)
+        H = A + (F - B)
+        Ep = A + (1 - f2) * (Bs - A)
+        G = C + (Ep - Bs)
+        Bp = F + mu * u3
+        Bsp = Bp + (Bs - B)
+        Dp = G + (length["CD"] - nu) * u4
+        Dsp = Dp + (Ds - D)
+        # Z: the line through H' parallel to D*D*' meets line AD*
+        w = Dsp - Ds
+        Mz = np.column_stack([w, -(Ds - A)])
+        Zp = None
+        if abs(np.linalg.det(Mz)) > 1e-12 * max(1.0, P.size) ** 2:
+            st = np.linalg.solve(Mz, A - H)
+            Zp = H + st[0] * w
+        points = {"A": A, "C": C, "B": B, "B*": Bs, "D": D, "D*": Ds, "F'": F, "E'": Ep, "G'": G, "H'": H,
+                  "B'": Bp, "B*'": Bsp, "D'": Dp, "D*'": Dsp}
+        if Zp is not None:
+            points["Z"] = Zp
+        lengths = {
+            "|H'D*'|": float(np.hypot(*(Dsp - H))), "|B'F'|": float(np.hypot(*(F - Bp))),
+            "|AD*|": length["AD*"],
+            "|G'D'|": float(np.hypot(*(Dp - G))), "|E'B*'|": float(np.hypot(*(Bsp - Ep))), "|DC|": length["CD"],
+            "closure_gap_right": float(np.hypot(*(Bsp - (Ep + nu * (-u4))))),
+            "closure_gap_left": float(np.hypot(*(H - (Dsp + (length["AD*"] - mu) * u3)))),
+        }
+        right = [V[(iBs + k) % n] + (Bp - B) for k in range((iB - iBs) % n + 1)]
+        left = [V[(iD + k) % n] + (Dp - D) for k in range((iDs - iD) % n + 1)]
+        seq = [A, Ep] + right + [F, C, G] + left + [H]
+        repaired = not _convex_sequence(np.array(seq), P.size)
+    return Theorem3Construction(poly, feasible, case, moved, points, lengths, repaired)
+
+
+def _convex_sequence(pts: np.ndarray, scale: float) -> bool:
+    """Counter-clockwise convex (collinear and repeated points allowed)."""
+    keep = [pts[0]]
+    for p in pts[1:]:
+        if np.hypot(*(p - keep[-1])) > length_tol(scale) * 10:
+            keep.append(p)
+    q = np.array(keep)
+    e = np.roll(q, -1, axis=0) - q
+    e = e[np.hypot(e[:, 0], e[:, 1]) > length_tol(scale) * 10]
+    cr = e[:, 0] * np.roll(e[:, 1], -1) - e[:, 1] * np.roll(e[:, 0], -1)
+    ang = np.arctan2(e[:, 1], e[:, 0])
+    turn = np.remainder(np.roll(ang, -1) - ang + 1e-12, 2 * math.pi) - 1e-12
+    return bool(np.all(cr >= -1e-9 * scale * scale) and abs(turn.sum() - 2 * math.pi) < 1e-6)

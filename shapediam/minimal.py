@@ -1,0 +1,612 @@
+"""Minimal polygons: no parallel edges, a given diameter function (Rao & Goldberg, 2.1).
+
+By Theorem 2 of [1]_ a polygon has diameter function ``d`` exactly when, at
+every transition ``phi_j``, its edges along ``phi_j`` and ``phi_j + pi`` have
+lengths summing to ``t_j`` and the edges close. A *minimal* polygon puts all
+of ``t_j`` on one side: a sign ``eps_j = +-1`` with
+
+    sum_j eps_j t_j u_j = 0,    u_j = (cos phi_j, sin phi_j),
+
+and the signed vectors sorted by angle are its edges. So deciding whether a
+minimal polygon exists (MPFD, Theorem 5 of [1]_) and arranging non-parallel
+segments into a convex polygon (MPFS, Lemma 4) are the same signed-sum
+problem on vectors ``v_j``. Three exact methods decide it:
+
+* ``"brute"`` -- all ``2^(n-1)`` sign choices (``eps_0 = +1``; ``-eps`` is the
+  point reflection), vectorised over the low bits;
+* ``"mitm"`` -- meet in the middle: sums of the two halves, sorted and matched,
+  ``O(2^(n/2) n)``;
+* ``"milp"`` -- a mixed-integer feasibility program through cvxpy and HiGHS.
+
+No answer is trusted unchecked: every returned sign choice is verified
+exactly (Python ints for integer vectors) or within the tolerance policy
+(floats); a MILP solution that fails the check is cut off and the program
+re-solved. "No" answers of brute and mitm are exhaustive; a MILP "no" is the
+solver's word only and is reported with ``certified=False``.
+
+A closing choice can never survive flipping one sign (that adds ``2 v_j``), so
+the solutions are an independent set of the hypercube: at most ``2^(n-1)`` of
+them, point reflections included (the paper's count, Section 2.1).
+
+References
+----------
+.. [1] A. S. Rao and K. Y. Goldberg, "Shape from Diameter", 1993.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import sys
+import time
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+from fractions import Fraction
+
+import numpy as np
+
+from .diameter import DiameterFunction, diameter_function
+from .errors import InvalidInputError, SolverError
+from .polygon import Polygon
+from .segments import Arrangement, Segments, arrange, closes, is_convex_arrangement
+from .tolerance import ANGLE_TOL, REL_TOL
+
+__all__ = [
+    "METHODS",
+    "SignSolution",
+    "MinimalResult",
+    "SolverTimeout",
+    "closing_signs",
+    "problem_from_diameter",
+    "problem_from_polygon",
+    "minimal_polygons",
+    "minimal_from_segments",
+    "polygon_from_signs",
+    "is_minimal_polygon",
+    "are_congruent",
+    "minkowski_twins",
+    "theorem4_pair",
+]
+
+METHODS = ("brute", "mitm", "milp")
+_INT64_SAFE = 2**62
+_MITM_MAX_HALF = 24  # 2^24 sums per half is ~400 MB of int64 pairs
+
+
+class SolverTimeout(SolverError):
+    """The time limit passed before the method could decide."""
+
+
+@dataclass(frozen=True)
+class MinimalResult:
+    """Answer of a signed-sum (minimal polygon / MPFS) search.
+
+    Attributes
+    ----------
+    exists : bool
+    solutions : tuple of tuple of int
+        Verified closing sign choices (``eps`` and ``-eps`` both listed when
+        ``all_solutions``; one choice otherwise).
+    method : str
+    certified : bool
+        True when the answer is proven: a "yes" always is (its signs were
+        checked); a "no" is when the method was exhaustive (brute, mitm).
+    rejected : int
+        Solver candidates that failed the exact check and were cut off.
+    """
+
+    exists: bool
+    solutions: tuple
+    method: str
+    certified: bool
+    rejected: int = 0
+    info: dict = field(default_factory=dict)
+
+
+SignSolution = tuple
+
+
+# -- problem construction --------------------------------------------------------------
+def problem_from_diameter(d: DiameterFunction) -> Segments:
+    """The vectors ``t_j u_j`` of Theorem 2: one per transition orientation."""
+    phi, t = np.asarray(d.transitions, float), np.asarray(d.perimeters, float)
+    if np.any(t <= 0):
+        raise InvalidInputError("every perimeter t_j of the diameter function must be positive")
+    return Segments(np.column_stack([t * np.cos(phi), t * np.sin(phi)]).tolist())
+
+
+def _primitive(v):
+    g = math.gcd(abs(v[0]), abs(v[1]))
+    return (v[0] // g, v[1] // g)
+
+
+def _canonical_half(v):
+    """Direction in the half-plane [0, pi) representing the line of ``v``."""
+    x, y = v
+    return (x, y) if (y > 0 or (y == 0 and x > 0)) else (-x, -y)
+
+
+def problem_from_polygon(polygon) -> Segments:
+    """The vectors ``t_j u_j`` of a polygon's diameter function.
+
+    For a polygon with integer vertices the vectors are exact integers: the
+    edge vectors of each line orientation (both directions) summed after
+    turning them into the half-plane ``[0, pi)``. Otherwise the exact pieces of
+    :func:`~shapediam.diameter.diameter_function` give them in floats.
+    """
+    P = polygon if isinstance(polygon, Polygon) else Polygon(polygon)
+    V = P.vertices
+    if np.all(np.abs(V) < 2**52) and np.all(V == np.round(V)):
+        pts = [(int(x), int(y)) for x, y in V]
+        n = len(pts)
+        groups: dict = {}
+        order: list = []
+        for i in range(n):
+            e = (pts[(i + 1) % n][0] - pts[i][0], pts[(i + 1) % n][1] - pts[i][1])
+            h = _canonical_half(e)
+            key = _primitive(h)
+            if key not in groups:
+                groups[key] = [0, 0]
+                order.append(key)
+            groups[key][0] += h[0]
+            groups[key][1] += h[1]
+        return Segments([tuple(groups[k]) for k in order])
+    return problem_from_diameter(diameter_function(P))
+
+
+# -- verification ------------------------------------------------------------------------
+def _check(seg: Segments, signs) -> bool:
+    return len(signs) == seg.n and all(s in (1, -1) for s in signs) and closes(seg, signs)
+
+
+def _as_int_array(seg: Segments):
+    """int64 array when every partial sum fits, else None."""
+    if not seg.exact:
+        return None
+    tot = sum(abs(x) + abs(y) for x, y in seg.vectors)
+    if tot >= _INT64_SAFE:
+        return None
+    return np.array(seg.vectors, dtype=np.int64)
+
+
+def _signs_from_bits(bits: int, n: int, lead: int = 1) -> tuple:
+    # bit k (k = 0..n-2) gives the sign of segment k+1; segment 0 is fixed.
+    return (lead,) + tuple(1 if (bits >> k) & 1 else -1 for k in range(n - 1))
+
+
+def _subset_sums(vec: np.ndarray) -> np.ndarray:
+    """All ``2^m`` signed sums of the rows of ``vec`` (bit k = sign of row k)."""
+    sums = np.zeros((1, vec.shape[1]), dtype=vec.dtype)
+    for k in range(len(vec)):
+        sums = np.concatenate([sums - vec[k], sums + vec[k]])
+    return sums
+
+
+def _bits_order(m: int) -> np.ndarray:
+    # _subset_sums puts row k's "+" choice in the upper half at step k, so index
+    # i's bit k (little endian in the doubling order) is bit k of i after
+    # reversal; we keep the mapping explicit.
+    return np.arange(2**m)
+
+
+def _index_to_signs(idx: int, m: int) -> list:
+    # index i of _subset_sums over m rows: row k's sign is + iff bit k of i is 1
+    return [1 if (idx >> k) & 1 else -1 for k in range(m)]
+
+
+# -- brute force -------------------------------------------------------------------------
+def _brute(seg: Segments, all_solutions: bool, time_limit: float | None) -> MinimalResult:
+    n = seg.n
+    t0 = time.perf_counter()
+    sols = []
+    if n == 1:
+        return MinimalResult(False, (), "brute", True)
+    rest = n - 1
+    low = min(rest, 16)
+    high = rest - low
+    arr = _as_int_array(seg)
+    if arr is None and seg.exact:
+        # Numbers too large for int64: plain Python ints, one choice at a time.
+        for bits in range(2**rest):
+            if time_limit is not None and (bits & 0xFFF) == 0 and time.perf_counter() - t0 > time_limit:
+                raise SolverTimeout(f"brute force passed its {time_limit} s limit")
+            s = _signs_from_bits(bits, n)
+            if closes(seg, s):
+                sols.append(s)
+                if not all_solutions:
+                    break
+        return _finish(seg, sols, all_solutions, "brute", True)
+    vec = arr if arr is not None else seg.array
+    tol = seg.closure_tol
+    low_sums = _subset_sums(vec[1:1 + low]) + vec[0]
+    high_vec = vec[1 + low:]
+    hs = np.zeros(vec.shape[1], dtype=vec.dtype)
+    for h in range(2**high):
+        if h:
+            # incremental update: the bits that changed from h-1 to h
+            changed = h ^ (h - 1)
+            for k in range(high):
+                if (changed >> k) & 1:
+                    hs = hs + (2 * high_vec[k] if (h >> k) & 1 else -2 * high_vec[k])
+        else:
+            hs = -high_vec.sum(axis=0) if high else hs
+        tot = low_sums + hs
+        if arr is not None:
+            hit = np.flatnonzero((tot[:, 0] == 0) & (tot[:, 1] == 0))
+        else:
+            hit = np.flatnonzero(np.hypot(tot[:, 0], tot[:, 1]) <= tol)
+        for i in hit:
+            s = (1,) + tuple(_index_to_signs(int(i), low)) + tuple(_index_to_signs(h, high))
+            if _check(seg, s):
+                sols.append(s)
+                if not all_solutions:
+                    return _finish(seg, sols, all_solutions, "brute", True)
+        if time_limit is not None and (h & 0x3F) == 0 and time.perf_counter() - t0 > time_limit:
+            raise SolverTimeout(f"brute force passed its {time_limit} s limit")
+    return _finish(seg, sols, all_solutions, "brute", True)
+
+
+# -- meet in the middle ------------------------------------------------------------------
+def _mitm(seg: Segments, all_solutions: bool, time_limit: float | None) -> MinimalResult:
+    n = seg.n
+    if n == 1:
+        return MinimalResult(False, (), "mitm", True)
+    m1 = n // 2  # rows 1..m1-1 free in the first half, row 0 fixed +
+    m2 = n - m1
+    if max(m1 - 1, m2) > _MITM_MAX_HALF:
+        raise SolverTimeout(f"meet in the middle needs 2^{m2} sums per half: beyond the memory limit")
+    arr = _as_int_array(seg)
+    if seg.exact and arr is None:
+        return _mitm_python(seg, m1, all_solutions)
+    vec = arr if arr is not None else seg.array
+    A = _subset_sums(vec[1:m1]) + vec[0]  # (2^(m1-1), 2)
+    B = -_subset_sums(vec[m1:])  # need A == B
+    pairs = []
+    if arr is not None:
+        lo = np.minimum(A.min(axis=0), B.min(axis=0))
+        span = np.maximum(A.max(axis=0), B.max(axis=0)) - lo + 1
+        if int(span[0]) * int(span[1]) < _INT64_SAFE:
+            ka = (A[:, 0] - lo[0]) * span[1] + (A[:, 1] - lo[1])
+            kb = (B[:, 0] - lo[0]) * span[1] + (B[:, 1] - lo[1])
+        else:
+            return _mitm_python(seg, m1, all_solutions)
+        ob = np.argsort(kb, kind="stable")
+        kbs = kb[ob]
+        left = np.searchsorted(kbs, ka, side="left")
+        right = np.searchsorted(kbs, ka, side="right")
+        hit = np.flatnonzero(right > left)
+        for i in hit:
+            for j in ob[left[i]:right[i]]:
+                pairs.append((int(i), int(j)))
+                if not all_solutions:
+                    break
+            if pairs and not all_solutions:
+                break
+    else:
+        tol = seg.closure_tol
+        w = np.array([math.cos(1.0), math.sin(1.0)])
+        pa, pb = A @ w, B @ w
+        ob = np.argsort(pb, kind="stable")
+        pbs = pb[ob]
+        left = np.searchsorted(pbs, pa - 2 * tol, side="left")
+        right = np.searchsorted(pbs, pa + 2 * tol, side="right")
+        for i in np.flatnonzero(right > left):
+            for j in ob[left[i]:right[i]]:
+                if np.hypot(*(A[i] - B[j])) <= tol:
+                    pairs.append((int(i), int(j)))
+                    if not all_solutions:
+                        break
+            if pairs and not all_solutions:
+                break
+    sols = []
+    for i, j in pairs:
+        s = (1,) + tuple(_index_to_signs(i, m1 - 1)) + tuple(_index_to_signs(j, m2))
+        if _check(seg, s):
+            sols.append(s)
+            if not all_solutions:
+                break
+    return _finish(seg, sols, all_solutions, "mitm", True)
+
+
+def _mitm_python(seg: Segments, m1: int, all_solutions: bool) -> MinimalResult:
+    v = seg.vectors
+    n = seg.n
+
+    def sums(rows):
+        out = [((0, 0), ())]
+        for r in rows:
+            out = [((x - r[0], y - r[1]), s + (-1,)) for (x, y), s in out] + \
+                  [((x + r[0], y + r[1]), s + (1,)) for (x, y), s in out]
+        return out
+
+    table: dict = {}
+    for (x, y), s in sums(v[m1:]):
+        table.setdefault((-x, -y), []).append(s)
+    sols = []
+    for (x, y), s in sums(v[1:m1]):
+        key = (x + v[0][0], y + v[0][1])
+        for s2 in table.get(key, ()):
+            cand = (1,) + s + s2
+            if _check(seg, cand):
+                sols.append(cand)
+                if not all_solutions:
+                    return _finish(seg, sols, all_solutions, "mitm", True)
+    return _finish(seg, sols, all_solutions, "mitm", True)
+
+
+# -- mixed-integer program -----------------------------------------------------------------
+def _milp(seg: Segments, all_solutions: bool, time_limit: float | None, max_rejections: int = 50) -> MinimalResult:
+    import cvxpy as cp
+
+    n = seg.n
+    if n == 1:
+        return MinimalResult(False, (), "milp", True)
+    V = seg.array
+    s = float(np.abs(V).max())
+    Vn = V / s  # rows scaled to unit size: the solver's tolerances are relative
+    z = cp.Variable(n, boolean=True)
+    eps = 2 * z - 1
+    cons = [z[0] == 1]
+    if seg.exact:
+        cons.append(Vn.T @ eps == 0)
+    else:
+        tol = seg.closure_tol / s
+        cons += [Vn.T @ eps <= tol, Vn.T @ eps >= -tol]
+    cuts = []
+    sols: list = []
+    rejected = 0
+    t0 = time.perf_counter()
+    opts = {}
+    while True:
+        if time_limit is not None:
+            left = time_limit - (time.perf_counter() - t0)
+            if left <= 0:
+                raise SolverTimeout(f"MILP passed its {time_limit} s limit")
+            opts = {"time_limit": float(left)}
+        prob = cp.Problem(cp.Minimize(0), cons + cuts)
+        try:
+            with _quiet_stdout():
+                prob.solve(solver=cp.HIGHS, **opts)
+        except cp.error.SolverError as exc:  # pragma: no cover - solver failure
+            raise SolverError(f"HiGHS failed: {exc}") from None
+        status = prob.status
+        if status in ("infeasible", "infeasible_inaccurate"):
+            break
+        if status not in ("optimal", "optimal_inaccurate") or z.value is None:
+            if time_limit is not None and time.perf_counter() - t0 >= time_limit * 0.98:
+                raise SolverTimeout(f"MILP passed its {time_limit} s limit")
+            raise SolverError(f"HiGHS returned status {status!r}")
+        zv = np.round(z.value).astype(int)
+        cand = tuple(int(2 * b - 1) for b in zv)
+        ok = _check(seg, cand)
+        if ok:
+            sols.append(cand)
+            if not all_solutions:
+                break
+        else:
+            rejected += 1
+            if rejected > max_rejections:
+                raise SolverError(f"HiGHS proposed {rejected} sign choices that do not close exactly")
+        ones = [i for i in range(n) if zv[i] == 1]
+        zeros = [i for i in range(n) if zv[i] == 0]
+        cuts.append(sum(1 - z[i] for i in ones) + sum(z[i] for i in zeros) >= 1)
+    # a "no" (or the end of an enumeration) is the solver's claim of infeasibility
+    certified = bool(sols) and not all_solutions
+    return _finish(seg, sols, all_solutions, "milp", certified, rejected)
+
+
+@contextmanager
+def _quiet_stdout():
+    """Silence HiGHS's banner, which it prints on file descriptor 1.
+
+    The CLI's JSON goes to stdout, so C-level output there must not leak.
+    """
+    sys.stdout.flush()
+    try:
+        fd = sys.stdout.fileno()
+    except (AttributeError, OSError, ValueError):
+        fd = 1
+    saved = os.dup(fd)
+    try:
+        with open(os.devnull, "w") as null:
+            os.dup2(null.fileno(), fd)
+            try:
+                yield
+            finally:
+                os.dup2(saved, fd)
+    finally:
+        os.close(saved)
+
+
+def _finish(seg, sols, all_solutions, method, certified, rejected=0) -> MinimalResult:
+    out = []
+    for s in sols:
+        if not _check(seg, s):  # the last line of defence: never return unchecked signs
+            raise SolverError(f"{method} produced a sign choice that does not close")
+        out.append(tuple(s))
+        if all_solutions:
+            out.append(tuple(-x for x in s))
+    exists = bool(out)
+    cert = True if exists and not all_solutions else certified
+    if all_solutions:
+        out = sorted(set(out), reverse=True)
+    return MinimalResult(exists, tuple(out), method, cert, rejected)
+
+
+def closing_signs(segments: Segments, method: str = "mitm", all_solutions: bool = False,
+                  time_limit: float | None = None) -> MinimalResult:
+    """Sign choices ``eps`` with ``sum eps_i v_i = 0``, checked.
+
+    Parameters
+    ----------
+    segments : Segments
+        ``n`` vectors ``v_i``; integer vectors are solved exactly.
+    method : {"brute", "mitm", "milp"}
+    all_solutions : bool
+        Every closing choice (``eps`` and ``-eps`` both) instead of one.
+    time_limit : float, optional
+        Seconds; :class:`SolverTimeout` when passed.
+
+    Returns
+    -------
+    MinimalResult
+    """
+    if method not in METHODS:
+        raise InvalidInputError(f"unknown method {method!r}; choose one of {', '.join(METHODS)}")
+    if method == "brute":
+        return _brute(segments, all_solutions, time_limit)
+    if method == "mitm":
+        return _mitm(segments, all_solutions, time_limit)
+    return _milp(segments, all_solutions, time_limit)
+
+
+# -- polygons --------------------------------------------------------------------------------
+def polygon_from_signs(segments: Segments, signs) -> Polygon:
+    """The convex polygon whose edges are ``signs_i v_i`` sorted by angle."""
+    arr = arrange(segments, signs)
+    return Polygon(np.array(arr.vertices, dtype=float))
+
+
+def is_minimal_polygon(polygon, d: DiameterFunction) -> bool:
+    """Certificate check for MPFD: no parallel edges and diameter function ``d``.
+
+    Uses Theorem 2 of [1]_: equal ``(Phi, t)`` within the tolerance policy.
+    """
+    from .reconstruction import same_phi_t
+
+    P = polygon if isinstance(polygon, Polygon) else Polygon(polygon)
+    if P.n_parallel_pairs != 0:
+        return False
+    dP = diameter_function(P)
+    return same_phi_t(dP.transitions, dP.perimeters, d.transitions, d.perimeters, max(dP.scale, d.scale))
+
+
+@dataclass(frozen=True)
+class MinimalPolygons:
+    exists: bool
+    polygons: tuple
+    result: MinimalResult
+
+
+def minimal_polygons(part, all_solutions: bool = False, method: str = "mitm",
+                     time_limit: float | None = None) -> MinimalPolygons:
+    """Minimal polygons with the diameter function of ``part`` (or of ``d``).
+
+    Parameters
+    ----------
+    part : Polygon, (n, 2) float or DiameterFunction
+        A polygon with integer vertices is solved in exact integer arithmetic.
+    all_solutions : bool
+        Every minimal polygon up to translation (a polygon and its point
+        reflection both listed), else one.
+
+    Returns
+    -------
+    MinimalPolygons
+        ``exists`` and ``polygons`` (each checked with :func:`is_minimal_polygon`
+        for float problems; exact sign closure for integer ones).
+    """
+    if isinstance(part, DiameterFunction):
+        seg, d = problem_from_diameter(part), part
+    else:
+        P = part if isinstance(part, Polygon) else Polygon(part)
+        seg, d = problem_from_polygon(P), diameter_function(P)
+    if seg.n < 3:  # a parallelogram's (Phi, t): two orientations cannot close one-sided
+        res = MinimalResult(False, (), method, True)
+        return MinimalPolygons(False, (), res)
+    res = closing_signs(seg, method, all_solutions, time_limit)
+    polys = tuple(polygon_from_signs(seg, s) for s in res.solutions)
+    for q in polys:
+        if not is_minimal_polygon(q, d):
+            raise SolverError("a minimal polygon failed the Theorem 2 check against d")
+    return MinimalPolygons(res.exists, polys, res)
+
+
+def minimal_from_segments(segments: Segments, method: str = "mitm", all_solutions: bool = False,
+                          time_limit: float | None = None):
+    """Arrange segments into a convex polygon (CPFS; MPFS when none are parallel).
+
+    Returns ``(result, arrangements)``; each arrangement passed
+    :func:`~shapediam.segments.is_convex_arrangement`.
+    """
+    res = closing_signs(segments, method, all_solutions, time_limit)
+    arrs = []
+    for s in res.solutions:
+        if all(_parallel_all(segments)):
+            break
+        a = arrange(segments, s)
+        if not is_convex_arrangement(segments, a):
+            raise SolverError("an arrangement failed the convexity check")
+        arrs.append(a)
+    if res.exists and not arrs:  # all segments parallel: closing but no polygon
+        res = MinimalResult(False, (), res.method, True, res.rejected)
+    return res, tuple(arrs)
+
+
+def _parallel_all(seg: Segments):
+    v0 = seg.vectors[0]
+    for v in seg.vectors[1:]:
+        cr = v0[0] * v[1] - v0[1] * v[0]
+        yield (cr == 0) if seg.exact else abs(cr) <= 1e-12 * math.hypot(*v0) * math.hypot(*v)
+
+
+# -- congruence and Theorem 4 ---------------------------------------------------------------
+def are_congruent(P, Q, reflections: bool = False) -> bool:
+    """Related by a rotation and translation (a point reflection is a rotation by pi).
+
+    Compares the cyclic sequences of (edge length, turning angle) within the
+    tolerance policy; with ``reflections`` mirror images count too.
+    """
+    P = P if isinstance(P, Polygon) else Polygon(P)
+    Q = Q if isinstance(Q, Polygon) else Polygon(Q)
+    if P.n != Q.n:
+        return False
+    scale = max(P.size, Q.size)
+
+    def sig(R):
+        e = R.edges
+        ang = np.arctan2(e[:, 1], e[:, 0])
+        turn = np.remainder(np.roll(ang, -1) - ang, 2 * math.pi)
+        return R.edge_lengths, turn
+
+    lp, tp = sig(P)
+    cands = [Q] + ([Polygon(Q.vertices * np.array([1.0, -1.0]))] if reflections else [])
+    for R in cands:
+        lq, tq = sig(R)
+        for k in range(P.n):
+            if (np.all(np.abs(lp - np.roll(lq, k)) <= REL_TOL * scale * 10)
+                    and np.all(np.abs(tp - np.roll(tq, k)) <= ANGLE_TOL * 10)):
+                return True
+    return False
+
+
+def minkowski_twins(P, Q) -> tuple:
+    """``(P + Q, P + (-Q))``: two polygons with one diameter function.
+
+    Their edges are those of P and of Q, the second with Q's edges reversed;
+    at every orientation the same lengths appear, so by Theorem 2 of [1]_ the
+    diameter functions agree. When no edge of P is parallel to one of Q both
+    are minimal, and in general they are not congruent: Theorem 4.
+    """
+    P = P if isinstance(P, Polygon) else Polygon(P)
+    Q = Q if isinstance(Q, Polygon) else Polygon(Q)
+    pts1 = (P.vertices[:, None, :] + Q.vertices[None, :, :]).reshape(-1, 2)
+    pts2 = (P.vertices[:, None, :] - Q.vertices[None, :, :]).reshape(-1, 2)
+    return Polygon(pts1), Polygon(pts2)
+
+
+def theorem4_pair() -> tuple:
+    """A fixed pair of non-congruent minimal hexagons with the same diameter function.
+
+    The Minkowski sum and difference of two lattice triangles with six
+    distinct edge orientations (Fig. 7 of [1]_ shows such a pair).
+    """
+    T1 = Polygon([[0, 0], [4, 0], [1, 3]])
+    T2 = Polygon([[0, 0], [2, 1], [-1, 3]])
+    return minkowski_twins(T1, T2)
+
+
+def fraction_signs_residual(segments: Segments, signs) -> tuple:
+    """Exact residual ``sum eps_i v_i`` as Fractions (for reports)."""
+    return (sum(Fraction(s) * Fraction(v[0]) for s, v in zip(signs, segments.vectors)),
+            sum(Fraction(s) * Fraction(v[1]) for s, v in zip(signs, segments.vectors)))
