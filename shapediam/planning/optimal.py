@@ -1,0 +1,261 @@
+"""A truly optimal grasp plan: fewest grasps in the worst case, over all grasp sequences.
+
+Rao & Goldberg (Section 3.3) ask for the grasp plan of shortest grasp length
+``max_i X_i``. Their dynamic programme OPT_GRASP (3.5.2, see
+:mod:`shapediam.planning.opt_grasp`) recurses on sub-cliques of the graph of
+stable diameters, i.e. on sets of *original* stable orientations. But a grasp
+moves every hypothesis (part, orientation) to a new stable orientation, so
+the honest sub-problem after a grasp is the set of *moved* hypotheses
+consistent with the reading -- not a sub-clique -- and a grasp that splits
+nothing can still move hypotheses to where a later grasp splits better.
+
+This planner searches over exactly those sub-problems
+(:class:`~shapediam.planning.hypotheses.HypothesisSpace`):
+
+* a state is a set of hypotheses; it is a leaf when one part remains (or
+  only parts no grasp sequence can separate, which then share the leaf);
+* from a state, every distinct grasp effect is tried (finitely many cells of
+  the arrangement of step boundaries); each reading window is a child state;
+* ``cost(S) = 1 + min_x max_child cost(child)`` by iterative deepening, with
+  memoisation on hypothesis sets and three lower bounds: 1 for any unresolved
+  state, the fewest grasps separating the hardest pair it contains, and the
+  information bound ``ceil(log_b p)`` for ``p`` parts and at most ``b``
+  branches per grasp; a grasp with a child containing the whole state is
+  never useful (cost is monotone under inclusion).
+
+The first grasp meets the part at an unknown orientation (spec.md), so the
+root's children are the reading windows of all stable orientations; the
+returned plan's length counts that grasp. Every subtree is itself optimal for
+its state. Readings follow spec.md's model (within ``eps``, nearest-diameter
+branch), so diameters up to ``2 eps`` apart are treated as confusable.
+
+References
+----------
+.. [1] A. S. Rao and K. Y. Goldberg, "Shape from Diameter: Recognizing
+   Polygonal Parts with a Parallel-Jaw Gripper", 1993, Sections 3.3, 3.5.2.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import ShapediamError
+from ..plan import GraspNode, Leaf, Plan
+from .hypotheses import HypothesisSpace
+
+__all__ = ["plan", "OptimalSolver", "PlanningTimeout", "optimal_length"]
+
+
+class PlanningTimeout(ShapediamError):
+    """The search exceeded its ``time_limit``."""
+
+
+@dataclass
+class _Choice:
+    x: float
+    width: float
+    children: tuple
+    valleys: list
+
+
+class OptimalSolver:
+    """Memoised iterative-deepening search over hypothesis sets.
+
+    Parameters
+    ----------
+    space : HypothesisSpace
+    max_grasps : int, optional
+        Give up (``None`` costs) beyond this many grasps after a state.
+    deadline : float, optional
+        ``time.perf_counter()`` value after which :class:`PlanningTimeout` is raised.
+    require_split : bool
+        Only consider grasps whose reading can split the state (an ablation:
+        the printed DP never uses a grasp that splits nothing).
+    """
+
+    def __init__(self, space: HypothesisSpace, max_grasps: int | None = None, deadline: float | None = None,
+                 require_split: bool = False):
+        self.space = space
+        self.require_split = bool(require_split)
+        self.max_grasps = int(max_grasps) if max_grasps is not None else max(space.n, 2)
+        self.deadline = deadline
+        self.exact: dict[tuple, tuple[int, _Choice | None]] = {}
+        self.lb: dict[tuple, int] = {}
+        self._exp: dict[tuple, list[_Choice]] = {}
+        self.expanded = 0
+        self.tried = 0
+        B = max(2, space.max_branches)
+        self._logB = math.log(B)
+
+    # -- bounds ------------------------------------------------------------
+    def lower_bound(self, key: tuple) -> int:
+        if key in self.exact:
+            return self.exact[key][0]
+        b = self.lb.get(key)
+        if b is not None:
+            return b
+        sp = self.space
+        if sp.is_resolved(key):
+            self.exact[key] = (0, None)
+            return 0
+        hyps = np.asarray(key)
+        b = max(1, sp.pair_bound(hyps))
+        insep = sp.inseparable[np.ix_(hyps, hyps)]
+        if not np.any(insep):
+            p = len(set(sp.part[hyps].tolist()))
+            b = max(b, math.ceil(math.log(p) / self._logB - 1e-12))
+        self.lb[key] = b
+        return b
+
+    # -- expansion -----------------------------------------------------------
+    def expansions(self, key: tuple) -> list[_Choice]:
+        """Every distinct, possibly useful grasp from state ``key``."""
+        got = self._exp.get(key)
+        if got is not None:
+            return got
+        sp = self.space
+        self.expanded += 1
+        skey = set(key)
+        seen = set()
+        out = []
+        for c in sp.candidates(key):
+            moved = np.unique(c.moved)
+            windows, valleys = sp.outcomes(moved)
+            children = tuple(windows)
+            if any(skey.issubset(w) for w in children):
+                continue  # no progress: the child is at least as hard as the state
+            if self.require_split and len(children) == 1:
+                continue
+            sig = frozenset(children)
+            if sig in seen:
+                continue
+            seen.add(sig)
+            out.append(_Choice(c.x, c.width, children, valleys))
+        self._exp[key] = out
+        return out
+
+    # -- search ------------------------------------------------------------
+    def solve(self, key: tuple, budget: int) -> int | None:
+        """The optimal cost of ``key`` if it is at most ``budget``, else None."""
+        if key in self.exact:
+            c = self.exact[key][0]
+            return c if c <= budget else None
+        k = self.lower_bound(key)
+        if key in self.exact:
+            return 0 if budget >= 0 else None
+        budget = min(budget, self.max_grasps)
+        while k <= budget:
+            if self._try(key, k):
+                return k
+            k += 1
+            self.lb[key] = k
+        return None
+
+    def _try(self, key: tuple, k: int) -> bool:
+        if self.deadline is not None and time.perf_counter() > self.deadline:
+            raise PlanningTimeout("optimal planner: time limit exceeded")
+        opts = []
+        for ch in self.expansions(key):
+            lbs = [self.lower_bound(c) for c in ch.children]
+            worst = max(lbs)
+            if worst > k - 1:
+                continue
+            opts.append((worst, max(len(c) for c in ch.children), len(ch.children) and -ch.width, ch))
+        opts.sort(key=lambda t: t[:3])
+        for _, _, _, ch in opts:
+            self.tried += 1
+            ok = True
+            for c in sorted(ch.children, key=len, reverse=True):
+                if self.solve(c, k - 1) is None:
+                    ok = False
+                    break
+            if ok:
+                self.exact[key] = (k, ch)
+                return True
+        return False
+
+    # -- output ------------------------------------------------------------
+    def node(self, key: tuple, _memo=None):
+        """The plan subtree of a solved state."""
+        memo = {} if _memo is None else _memo
+        if key in memo:
+            return memo[key]
+        sp = self.space
+        cost, ch = self.exact[key]
+        if ch is None:
+            node = Leaf(sp.part_names(key), tuple((sp.names[sp.part[h]], float(sp.phi[h])) for h in key))
+        else:
+            labels = sp.labels(ch.children, ch.valleys)
+            node = GraspNode(float(ch.x), tuple((float(lab), self.node(ch.children[w], memo)) for lab, w in labels))
+        memo[key] = node
+        return node
+
+
+def _root(space: HypothesisSpace, solver: OptimalSolver):
+    if space.is_resolved(np.arange(space.n)):
+        # one part (or only inseparable ones): nothing to measure
+        return Leaf(space.part_names(np.arange(space.n))), 0, []
+    windows, valleys = space.outcomes(np.arange(space.n))
+    costs = []
+    for w in windows:
+        c = solver.solve(w, solver.max_grasps)
+        if c is None:
+            raise ShapediamError(f"no plan of at most {solver.max_grasps + 1} grasps recognises these parts "
+                                 f"(parts {', '.join(space.part_names(w))} stay confusable)")
+        costs.append(c)
+    memo = {}
+    labels = space.labels(windows, valleys)
+    root = GraspNode(0.0, tuple((float(lab), solver.node(windows[w], memo)) for lab, w in labels))
+    return root, 1 + max(costs), windows
+
+
+def plan(parts, eps, *, max_grasps: int | None = None, time_limit: float | None = None,
+         space: HypothesisSpace | None = None, planner_name: str = "optimal",
+         require_split: bool = False) -> Plan:
+    """The shortest grasp plan (worst case, first grasp included) for ``parts``.
+
+    Parameters
+    ----------
+    parts : sequence of Part (or polygons / vertex lists)
+    eps : float
+        Sensor error bound; readings are within ``eps`` of the true diameter.
+    max_grasps : int, optional
+        Largest number of grasps after the first to search (default: the
+        number of stable orientations ``n``, the paper's bound of 3.3).
+    time_limit : float, optional
+        Seconds; :class:`PlanningTimeout` when exceeded.
+    require_split : bool
+        Ablation: forbid grasps that split nothing (then the plan may be longer).
+
+    Returns
+    -------
+    Plan
+        ``extras`` holds ``sigma_equivalent`` (pairs of part names sharing a
+        leaf because no grasp separates them) and search statistics.
+
+    Notes
+    -----
+    Optimal over every strategy that may branch on the reading arbitrarily
+    (not only on nearest diameters): each child is a maximal set of
+    hypotheses one reading is consistent with, which any strategy must
+    continue from. ``tests/test_optimal.py`` checks lengths against
+    :mod:`shapediam.planning.exhaustive`.
+    """
+    sp = space if space is not None else HypothesisSpace(parts, eps)
+    deadline = None if time_limit is None else time.perf_counter() + float(time_limit)
+    solver = OptimalSolver(sp, max_grasps=max_grasps, deadline=deadline, require_split=require_split)
+    root, length, _ = _root(sp, solver)
+    extras = {"sigma_equivalent": [list(p) for p in sp.sigma_equivalent_pairs()],
+              "states_expanded": solver.expanded, "grasps_tried": solver.tried}
+    out = Plan(sp.eps, planner_name, sp.names, root, extras)
+    assert out.length == length
+    return out
+
+
+def optimal_length(parts, eps, **options) -> int:
+    """Length of the optimal plan (grasps in the worst case, first included)."""
+    return plan(parts, eps, **options).length

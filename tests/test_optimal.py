@@ -1,0 +1,133 @@
+"""The optimal planner (Rao & Goldberg 3.3, 3.5.2): correct, and as short as any plan."""
+
+import math
+
+import numpy as np
+import pytest
+
+from shapediam import InvalidInputError, Part, Polygon
+from shapediam.plan import GraspNode, Leaf, plan_from_json
+from shapediam.planning import get_planner
+from shapediam.planning.exhaustive import exhaustive_length
+from shapediam.planning.hypotheses import HypothesisSpace, coinciding_parts
+from shapediam.planning.optimal import PlanningTimeout, plan
+from shapediam.tolerance import BOUNDARY_MARGIN
+from shapediam.verify import verify_plan
+from tests import shapes
+
+
+def fig12_parts():
+    """Section 3.5.3: triangle of altitude d1 = 1, house (d1, d2 = 1.5), square of side d2."""
+    tri = Polygon(shapes.EQUILATERAL).scaled(1 / math.sqrt(3))
+    return [Part("triangle", tri), Part("house", Polygon(shapes.HOUSE)),
+            Part("square", Polygon(shapes.UNIT_SQUARE).scaled(1.5))]
+
+
+def checked(parts, eps, **kw):
+    p = plan(parts, eps, **kw)
+    rep = verify_plan(parts, p)
+    assert rep.correct, rep.failures[:3]
+    assert rep.max_grasps == p.length
+    # round trip through the plan file keeps it correct
+    assert verify_plan(parts, plan_from_json(p.to_json())).correct
+    return p
+
+
+def grasp_angles(node):
+    if isinstance(node, Leaf):
+        return []
+    return [node.grasp] + [a for _, c in node.branches for a in grasp_angles(c)]
+
+
+def test_fig1_plan_has_two_grasps_for_every_part():
+    p = checked(fig12_parts(), 0.05)
+    assert p.length == 2
+    assert isinstance(p.root, GraspNode) and len(p.root.branches) == 2
+    for d, child in p.root.branches:
+        assert isinstance(child, GraspNode)
+        assert sorted(len(leaf.parts) for _, leaf in child.branches) == [1, 1]
+    assert exhaustive_length(fig12_parts(), 0.05) == 2
+
+
+def test_registry_names_the_optimal_planner():
+    p = get_planner("optimal")(fig12_parts(), 0.05)
+    assert p.planner == "optimal" and p.length == 2
+
+
+@pytest.mark.parametrize("seed", range(14))
+def test_length_equals_exhaustive_search(seed):
+    parts = coinciding_parts(3 + seed % 2, seed=100 + seed)
+    eps = (0.01, 0.04)[seed % 2]
+    p = checked(parts, eps)
+    if p.extras["sigma_equivalent"]:
+        pytest.skip("exhaustive search needs every pair separable")
+    assert exhaustive_length(parts, eps, max_grasps=p.length) == p.length
+
+
+@pytest.mark.parametrize("seed", range(10))
+def test_plans_for_coarse_eps_are_verified(seed):
+    parts = coinciding_parts(6, seed=seed)
+    p = checked(parts, 0.08)
+    assert p.length >= 2
+
+
+def test_angles_keep_clear_of_step_boundaries():
+    parts = coinciding_parts(5, seed=7)
+    p = checked(parts, 0.03)
+    sp = HypothesisSpace(parts, 0.03)
+    b = np.asarray(sp.cell_starts)
+    for x in grasp_angles(p.root)[1:]:
+        gap = np.abs((np.remainder(x - b + math.pi / 2, math.pi)) - math.pi / 2)
+        assert gap.min() > BOUNDARY_MARGIN
+
+
+def test_a_grasp_that_splits_nothing_can_shorten_the_plan():
+    # found by search: the best plan moves the hypotheses first, then splits
+    parts = coinciding_parts(5, seed=41)
+    full = checked(parts, 0.05)
+    split_only = checked(parts, 0.05, require_split=True)
+    assert full.length < split_only.length
+    parts = coinciding_parts(3, seed=144)
+    assert checked(parts, 0.05).length == 3
+    with pytest.raises(Exception, match="no plan"):
+        plan(parts, 0.05, require_split=True)
+
+
+def test_diameters_within_two_eps_are_never_trusted_apart():
+    # two squares whose sides differ by 1.5 eps: every reading may come from either
+    eps = 0.01
+    parts = [Part("a", Polygon(shapes.UNIT_SQUARE)), Part("b", Polygon(shapes.UNIT_SQUARE).scaled(1 + 1.5 * eps))]
+    p = checked(parts, eps)
+    assert p.length == 0 and set(p.root.parts) == {"a", "b"}
+    assert p.extras["sigma_equivalent"] == [["a", "b"]]
+    # 2.5 eps apart they are told apart by the first reading
+    parts[1] = Part("b", Polygon(shapes.UNIT_SQUARE).scaled(1 + 2.5 * eps))
+    assert checked(parts, eps).length == 1
+
+
+def test_single_part_needs_no_grasp():
+    p = checked([Part("only", Polygon(shapes.HOUSE))], 0.01)
+    assert p.length == 0 and p.root.parts == ("only",)
+
+
+def test_lower_bounds_hold():
+    for seed in range(6):
+        parts = coinciding_parts(8, seed=seed)
+        sp = HypothesisSpace(parts, 0.02)
+        p = checked(parts, 0.02)
+        b = max(2, sp.max_branches)
+        assert p.length >= math.ceil(math.log(len(parts)) / math.log(b) - 1e-12)
+        assert p.length <= sp.n  # Section 3.3: never more than n measurements
+
+
+def test_bad_input_is_rejected():
+    with pytest.raises(InvalidInputError):
+        plan(fig12_parts(), 0.0)
+    with pytest.raises(InvalidInputError):
+        plan(fig12_parts(), float("nan"))
+
+
+def test_time_limit_is_enforced():
+    parts = coinciding_parts(16, seed=1)
+    with pytest.raises(PlanningTimeout):
+        plan(parts, 0.05, time_limit=1e-9)
