@@ -1,0 +1,111 @@
+"""``shapediam probe PARTS [--name N] --sigma S --eps E [--count K | --quality Q | --slack F]``.
+
+Near-minimal probe sets for pose refinement (Canny & Paulos, "Optimal Probing
+Strategies"): the initial placement of Section 4.2, then a subset chosen by
+the hitting-set methods of Section 7, re-checked with the exact quality
+``Gamma(S)`` (spec.md). One part (``--name`` or a one-part file) prints an
+object; several parts print a list of objects, one per part.
+"""
+
+from __future__ import annotations
+
+import math
+
+from ..errors import InvalidInputError
+from ..io import read_parts
+from ..probing.displacement import displacement_polytope
+from ..probing.placement import initial_probes
+from ..probing.selection import best_subset_of_size, select_probes
+from ._common import add_output_option, emit, finite_float, nonneg_int
+
+# Parts with at most this many candidate probes also get the exact MILP.
+MILP_LIMIT = 40
+
+
+def register(sub) -> None:
+    p = sub.add_parser("probe", help="near-minimal probe set refining a part's pose (Canny & Paulos)")
+    p.add_argument("parts", metavar="PARTS", help="parts file (.json)")
+    p.add_argument("--name", metavar="N", help="the part to probe (default: every part)")
+    p.add_argument("--sigma", metavar="S", type=finite_float, required=True,
+                   help="initial pose uncertainty, radius-weighted 2-norm (> 0)")
+    p.add_argument("--eps", metavar="E", type=finite_float, required=True, help="probe reading error (> 0)")
+    g = p.add_mutually_exclusive_group()
+    g.add_argument("--count", metavar="K", type=nonneg_int, help="the best K probes found")
+    g.add_argument("--quality", metavar="Q", type=finite_float, help="the fewest probes found with quality <= Q")
+    g.add_argument("--slack", metavar="F", type=finite_float, default=None,
+                   help="the fewest probes found within (1 + F) of the initial quality (default 0.1)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the randomised selection (default 0)")
+    add_output_option(p)
+    p.set_defaults(func=run)
+
+
+def _quality(x: float):
+    return float(x) if math.isfinite(x) else None
+
+
+def probe_record(part, sigma: float, eps: float, count=None, quality=None, slack=None, seed=0) -> dict:
+    """The spec's output record for one part."""
+    if not (math.isfinite(sigma) and sigma > 0):
+        raise InvalidInputError(f"--sigma must be > 0, got {sigma}")
+    if not (math.isfinite(eps) and eps > 0):
+        raise InvalidInputError(f"--eps must be > 0, got {eps}")
+    if slack is not None and not slack >= 0:
+        raise InvalidInputError(f"--slack must be >= 0, got {slack}")
+    if quality is not None and not quality > 0:
+        raise InvalidInputError(f"--quality must be > 0, got {quality}")
+    poly = part.polygon
+    placement = initial_probes(poly, sigma)
+    cand = placement.probes
+    S0 = displacement_polytope(cand, eps)
+    rec = {"name": part.name, "sigma": sigma, "eps": eps, "centroid": poly.centroid.tolist(),
+           "radius": poly.radius, "hull_used": part.hull_used,
+           "short_edges": [s.to_dict() for s in placement.short_edges],
+           "initial_count": len(cand), "initial_quality": _quality(S0.gamma)}
+    if not S0.bounded:
+        rec.update({"probes": cand.to_records(), "count": len(cand), "quality": None, "method": "initial",
+                    "reason": S0.reason(), "free_direction": S0.free_direction.tolist()})
+        return rec
+    if count is not None:
+        if count > len(cand):
+            raise InvalidInputError(f"--count {count} exceeds the {len(cand)} initial probes of part {part.name!r}")
+        if count < 3:
+            sub = cand.subset(list(range(count)))
+            S = displacement_polytope(sub, eps)
+            rec.update({"probes": sub.to_records(), "count": count, "quality": None, "method": "best-of-size",
+                        "reason": S.reason() + "; fewer than three probes never fix a planar pose",
+                        "free_direction": S.free_direction.tolist()})
+            return rec
+        sel = best_subset_of_size(cand, eps, count, seed=seed)
+        target = None
+    else:
+        if quality is not None:
+            if quality < S0.gamma * (1 - 1e-9):
+                raise InvalidInputError(f"no probe set reaches quality {quality:g}: all {len(cand)} initial probes "
+                                        f"give {S0.gamma:.6g}")
+            target = max(quality, S0.gamma)
+        else:
+            target = S0.gamma * (1 + (0.1 if slack is None else slack))
+        sel = select_probes(cand, eps, target, seed=seed, milp_limit=MILP_LIMIT, time_limit=20.0)
+    chosen = cand.subset(sel.indices)
+    S = displacement_polytope(chosen, eps)
+    rec.update({"probes": chosen.to_records(), "count": len(chosen), "quality": _quality(S.gamma),
+                "quality_ratio": _quality(S.quality_ratio), "method": sel.method,
+                "proven_minimal": bool(sel.optimal)})
+    if target is not None:
+        rec["target_quality"] = target
+    if not S.bounded:
+        rec.update({"reason": S.reason(), "free_direction": S.free_direction.tolist()})
+    return rec
+
+
+def run(args) -> int:
+    parts = read_parts(args.parts)
+    if args.name is not None:
+        match = [p for p in parts if p.name == args.name]
+        if not match:
+            names = ", ".join(repr(p.name) for p in parts)
+            raise InvalidInputError(f"no part named {args.name!r} in {args.parts} (parts: {names})")
+        parts = match
+    recs = [probe_record(p, args.sigma, args.eps, args.count, args.quality, args.slack, args.seed) for p in parts]
+    emit(recs[0] if len(recs) == 1 else recs, args)
+    return 0

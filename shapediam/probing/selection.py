@@ -1,0 +1,604 @@
+"""Choosing few probes: hitting sets in the dual (Section 7 and Theorem 2 of [1]_).
+
+A subset ``P'`` of the candidate probes has ``Gamma(S') <= G`` exactly when
+``S'^D`` contains the ball of radius ``1 / G`` about the origin (Section 6),
+i.e. when for every unit direction ``w`` some chosen probe has
+``|a_k . w| >= rho = 2 eps / G``. Each direction ``w`` is a *range* (the
+probes cutting deep enough along ``w``) and a feasible subset is a hitting
+set of all ranges. The ranges form a continuum; every method here works with
+the exact verifier: when ``Gamma(S') > G`` the farthest point ``u*`` of
+``S'`` gives the violated range ``w = u* / |u*|`` (all chosen probes have
+``|a_k . w| <= 2 eps / |u*| < rho``), and an unbounded ``S'`` gives its free
+direction. Every returned set is re-checked with the exact ``Gamma``.
+
+Methods
+-------
+* :func:`bronnimann_goodrich` -- iterative reweighting with epsilon-nets [2]_:
+  draw a weighted sample of the guessed size ``c``, verify, and double the
+  weights of the violated range; grow ``c`` after ``4 c ln(n / c)`` failures.
+  Ranges are on probes (both half-spaces of a probe together) unless
+  ``paired=False``, which treats the 2k half-spaces as unrelated elements
+  as in the original algorithm (Section 7's remark).
+* :func:`greedy_deepest_cut` -- baseline: repeatedly add the probe cutting
+  deepest along the current worst direction.
+* :func:`exact_milp` -- minimum hitting set by a MILP (cvxpy + HiGHS) over a
+  growing finite set of ranges (constraint generation); when its optimum is
+  feasible for the exact verifier it is the true optimum, since dropping
+  ranges only relaxes the problem.
+* :func:`lp_lower_bound` -- the LP relaxation over any finite set of ranges,
+  a lower bound on the optimum count.
+
+Groups (``ProbeSet.groups``) make probes all-or-none: a scanning beam's entry
+and exit probes (Fig. 3); counts are then numbers of groups.
+
+.. [1] J. Canny and E. Paulos, "Optimal Probing Strategies", IJRR 20(8), 2001.
+.. [2] H. Bronnimann and M. Goodrich, "Almost optimal set covers in finite
+   VC-dimension", SoCG 1994.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from contextlib import contextmanager
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from ..errors import InvalidInputError, SolverError
+from ..tolerance import REL_TOL
+from .displacement import ProbeSet, farthest_point, require_eps
+
+__all__ = [
+    "CoverProblem",
+    "Selection",
+    "bronnimann_goodrich",
+    "greedy_deepest_cut",
+    "exact_milp",
+    "lp_lower_bound",
+    "sphere_directions",
+    "select_probes",
+    "best_subset_of_size",
+    "METHODS",
+]
+
+# Relative slack of "Gamma(S') <= target": qhull's facet offsets carry rounding
+# of a few hundred ulps on the sets we build.
+FEAS_TOL = 1e3 * REL_TOL
+
+
+def sphere_directions(m: int) -> np.ndarray:
+    """``m`` unit vectors on the upper half sphere (Fibonacci lattice), ``(m, 3)`` float.
+
+    Half a sphere suffices: the ranges of ``w`` and ``-w`` coincide.
+    """
+    i = np.arange(m) + 0.5
+    z = i / m
+    phi = i * math.pi * (3 - math.sqrt(5))
+    s = np.sqrt(1 - z * z)
+    return np.column_stack([s * np.cos(phi), s * np.sin(phi), z])
+
+
+class CoverProblem:
+    """The hitting-set view of "``Gamma(S') <= target``" for a candidate probe set.
+
+    Parameters
+    ----------
+    probes : ProbeSet
+        The candidates (with their ``groups``).
+    eps : float
+    target : float
+        Required ``Gamma``; must be at least ``Gamma`` of the whole set.
+    """
+
+    def __init__(self, probes: ProbeSet, eps: float, target: float):
+        self.probes = probes
+        self.eps = require_eps(eps)
+        self.bound = 2 * self.eps
+        self.rows = probes.rows
+        labels, inv = np.unique(probes.groups, return_inverse=True)
+        self.labels = labels
+        self.group_of = inv
+        self.n_groups = len(labels)
+        self.singletons = self.n_groups == len(probes)
+        order = np.argsort(inv, kind="stable")
+        self._order = order
+        self._starts = np.flatnonzero(np.r_[True, np.diff(inv[order]) != 0])
+        self.members = np.split(order, self._starts[1:])
+        self.full = farthest_point(self.rows, self.bound)
+        if not (target > 0):
+            raise InvalidInputError(f"target quality must be positive, got {target!r}")
+        if not self.full.bounded:
+            raise InvalidInputError("the candidate probes leave S unbounded: no subset can reach a finite quality")
+        if target < self.full.gamma * (1 - FEAS_TOL):
+            raise InvalidInputError(f"no subset reaches quality {target:.6g}: all candidates together give "
+                                    f"{self.full.gamma:.6g}")
+        self.target = float(target)
+        self.rho = self.bound / self.target
+        self.verifications = 0
+
+    def probe_index(self, groups) -> np.ndarray:
+        g = np.asarray(groups, int).reshape(-1)
+        if self.singletons:
+            return np.sort(self._order[g]) if len(g) else g
+        return np.sort(np.concatenate([self.members[i] for i in g])) if len(g) else g
+
+    def gamma(self, groups):
+        """Exact ``Gamma`` (and the Farthest record) of the chosen groups."""
+        self.verifications += 1
+        return farthest_point(self.rows[self.probe_index(groups)], self.bound)
+
+    def verify(self, groups, all_vertices: bool = False):
+        """``(ok, Farthest, violated directions)`` for the chosen groups."""
+        f = self.gamma(groups)
+        if not f.bounded:
+            return False, f, [f.free_direction]
+        if f.gamma <= self.target * (1 + FEAS_TOL):
+            return True, f, []
+        dirs = [f.point / np.linalg.norm(f.point)]
+        if all_vertices:
+            from scipy.spatial import HalfspaceIntersection, QhullError
+
+            idx = self.probe_index(groups)
+            a = self.rows[idx]
+            hs = np.vstack([np.column_stack([a, -self.bound * np.ones(len(a))]),
+                            np.column_stack([-a, -self.bound * np.ones(len(a))])])
+            try:
+                v = HalfspaceIntersection(hs, np.zeros(3)).intersections
+                nv = np.linalg.norm(v, axis=1)
+                far = v[nv > self.target * (1 + FEAS_TOL)]
+                dirs += list(far / np.linalg.norm(far, axis=1, keepdims=True))
+            except QhullError:
+                pass
+        return False, f, dirs
+
+    def scores(self, w) -> np.ndarray:
+        """Per group, ``max_k |a_k . w|`` over its probes, ``(G,)`` float."""
+        return self.group_max(np.abs(self.rows @ np.asarray(w, float)))
+
+    def group_max(self, s) -> np.ndarray:
+        """Per-group maximum of a per-probe score ``(k,)``."""
+        if self.singletons:
+            out = np.empty(self.n_groups)
+            out[self.group_of] = s
+            return out
+        return np.maximum.reduceat(s[self._order], self._starts)
+
+    def in_range(self, w) -> np.ndarray:
+        """Groups hitting the range of direction ``w`` (boolean ``(G,)``)."""
+        return self.scores(w) >= self.rho * (1 - FEAS_TOL)
+
+    def cover_matrix(self, directions):
+        """Sparse incidence ``(m, G)`` of ranges (rows) and groups."""
+        from scipy import sparse
+
+        d = np.asarray(directions, float).reshape(-1, 3)
+        rows, cols = [], []
+        for i, w in enumerate(d):
+            c = np.flatnonzero(self.in_range(w))
+            rows.append(np.full(len(c), i)), cols.append(c)
+        r = np.concatenate(rows) if rows else np.zeros(0, int)
+        c = np.concatenate(cols) if cols else np.zeros(0, int)
+        return sparse.csr_matrix((np.ones(len(r)), (r, c)), shape=(len(d), self.n_groups))
+
+    def rank_lower_bound(self) -> int:
+        """Fewest groups that can span displacement space (3 for single probes)."""
+        if self.singletons:
+            return 3
+        sizes = sorted((np.linalg.matrix_rank(self.rows[m]) for m in self.members), reverse=True)
+        tot, c = 0, 0
+        for s in sizes:
+            tot += s
+            c += 1
+            if tot >= 3:
+                return c
+        return c
+
+    def prune(self, groups, weights=None) -> list[int]:
+        """Drop chosen groups one at a time (lightest first) while the set stays feasible."""
+        g = list(groups)
+        order = sorted(g, key=lambda x: (weights[x] if weights is not None else 0.0, x))
+        for x in order:
+            trial = [y for y in g if y != x]
+            if trial and self.verify(trial)[0]:
+                g = trial
+        return sorted(g)
+
+
+@dataclass(frozen=True)
+class Selection:
+    """A chosen subset, re-checked with the exact ``Gamma``.
+
+    Attributes
+    ----------
+    indices : (k',) int
+        Chosen probes (indices into the candidate ProbeSet).
+    groups : (c,) int
+        Chosen group labels; ``count`` is their number.
+    gamma : float
+        Exact ``Gamma(S')`` of the chosen probes.
+    target : float
+    method : str
+    feasible : bool
+        ``gamma <= target`` (within the verifier's tolerance).
+    raw_count : int
+        Groups chosen before pruning redundant ones.
+    optimal : bool
+        Proven minimum (MILP whose optimum passed the exact check).
+    info : dict
+        Method-specific counters (iterations, rounds, ranges, ...).
+    """
+
+    indices: np.ndarray
+    groups: np.ndarray
+    gamma: float
+    target: float
+    method: str
+    feasible: bool
+    raw_count: int
+    optimal: bool = False
+    info: dict = field(default_factory=dict)
+
+    @property
+    def count(self) -> int:
+        return len(self.groups)
+
+
+def _finish(problem: CoverProblem, groups, method, raw_count, optimal=False, **info) -> Selection:
+    g = np.array(sorted(set(int(x) for x in groups)), int)
+    f = problem.gamma(g)
+    ok = f.bounded and f.gamma <= problem.target * (1 + FEAS_TOL)
+    return Selection(problem.probe_index(g), problem.labels[g], float(f.gamma), problem.target, method, bool(ok),
+                     int(raw_count), bool(optimal and ok), dict(info))
+
+
+def _weighted_sample(rng, logw: np.ndarray, size: int) -> np.ndarray:
+    """Weighted sample without replacement (Efraimidis-Spirakis keys), O(G)."""
+    size = min(size, len(logw))
+    u = rng.random(len(logw))
+    keys = np.log(u) * np.exp(-(logw - logw.max()))
+    return np.argpartition(-keys, size - 1)[:size]
+
+
+def bronnimann_goodrich(problem: CoverProblem, seed=0, growth: float = 1.25, paired: bool = True,
+                        prune: bool = True, max_total: int | None = None) -> Selection:
+    """Bronnimann-Goodrich iterative reweighting for the probe hitting set.
+
+    Parameters
+    ----------
+    problem : CoverProblem
+    seed : int or Generator
+    growth : float
+        Factor by which the guess ``c`` grows after ``4 c ln(G / c) + 4``
+        unsuccessful rounds (BG double it; a smaller factor overshoots less).
+    paired : bool
+        Ranges over probes (True) or over the 2k half-spaces as unrelated
+        elements (False, the algorithm as used unmodified in [2]_; the count
+        reported in ``info["halfspaces"]`` is then the number of half-spaces).
+    prune : bool
+        Drop redundant groups of the hitting set found.
+    """
+    if not paired:
+        return _bg_unpaired(problem, seed, growth, prune)
+    rng = np.random.default_rng(seed)
+    G = problem.n_groups
+    c = min(problem.rank_lower_bound(), G)
+    total = 0
+    max_total = max_total or 200 * G + 1000
+    while True:
+        logw = np.zeros(G)
+        rounds = int(math.ceil(4 * c * math.log(max(G / c, 2.0)))) + 4
+        for _ in range(rounds):
+            total += 1
+            net = _weighted_sample(rng, logw, c)
+            ok, f, dirs = problem.verify(net)
+            if ok:
+                raw = len(net)
+                chosen = problem.prune(net, logw) if prune else sorted(net)
+                return _finish(problem, chosen, "bronnimann-goodrich", raw, rounds=total, final_c=c)
+            logw[problem.in_range(dirs[0])] += math.log(2.0)
+            if total >= max_total:
+                raise SolverError("Bronnimann-Goodrich did not converge")
+        if c >= G:
+            # Every group together is feasible by construction; reaching here is a verifier fault.
+            return _finish(problem, range(G), "bronnimann-goodrich", G, rounds=total, final_c=c)
+        c = min(G, max(c + 1, int(math.ceil(c * growth))))
+
+
+def _bg_unpaired(problem: CoverProblem, seed, growth, prune) -> Selection:
+    """BG on the 2k half-space points ``+-a_k`` with one-sided ranges ``s a_k . w >= rho``."""
+    from scipy.spatial import ConvexHull, QhullError
+
+    if not problem.singletons:
+        raise InvalidInputError("the unpaired variant works on single probes, not groups")
+    rng = np.random.default_rng(seed)
+    a = problem.rows
+    k = len(a)
+    pts = np.vstack([a, -a])  # element j < k: +a_j, else -a_{j-k}
+    rho = problem.rho
+
+    def verify(sel):
+        d = pts[sel] / problem.bound
+        _, sv, vt = np.linalg.svd(np.vstack([d, np.zeros((3, 3))]), full_matrices=False)
+        if len(d) < 3 or sv[min(2, len(sv) - 1)] <= REL_TOL * sv[0]:
+            return False, vt[-1]
+        if len(d) == 3:
+            # Three independent half-spaces leave the cone d_j . w < 0 free.
+            return False, np.linalg.solve(d, -np.ones(3))
+        try:
+            h = ConvexHull(d)
+        except QhullError:
+            return False, vt[-1]
+        off = -h.equations[:, 3]
+        j = int(np.argmin(off))
+        # off <= 0: the origin is outside conv(d), the facet normal is a free direction.
+        if off[j] > 0 and 1 / off[j] <= problem.target * (1 + FEAS_TOL):
+            return True, None
+        return False, h.equations[j, :3]
+
+    c = 4
+    total = 0
+    while True:
+        logw = np.zeros(2 * k)
+        rounds = int(math.ceil(4 * c * math.log(max(2 * k / c, 2.0)))) + 4
+        for _ in range(rounds):
+            total += 1
+            net = _weighted_sample(rng, logw, c)
+            ok, w = verify(net)
+            if ok:
+                sel = list(net)
+                if prune:
+                    for x in sorted(sel, key=lambda x: (logw[x], x)):
+                        trial = [y for y in sel if y != x]
+                        if len(trial) >= 4 and verify(np.array(trial))[0]:
+                            sel = trial
+                probes = sorted(set(int(j % k) for j in sel))
+                return _finish(problem, problem.group_of[probes], "bronnimann-goodrich-unpaired", len(net),
+                               rounds=total, halfspaces=len(sel), final_c=c)
+            if w is not None:
+                logw[pts @ w >= rho * (1 - FEAS_TOL)] += math.log(2.0)
+        if c >= 2 * k:
+            return _finish(problem, range(problem.n_groups), "bronnimann-goodrich-unpaired", 2 * k, rounds=total,
+                           halfspaces=2 * k, final_c=c)
+        c = min(2 * k, max(c + 1, int(math.ceil(c * growth))))
+
+
+def greedy_deepest_cut(problem: CoverProblem, prune: bool = True, limit: int | None = None) -> Selection:
+    """Baseline: add the probe (group) cutting deepest along the worst direction.
+
+    While ``S'`` is unbounded the score of a group is the largest norm of a
+    member row projected on the free subspace; once bounded it is
+    ``max |a_k . w|`` for ``w`` towards ``Gamma(S')``. Stops when feasible (or
+    after ``limit`` groups).
+    """
+    chosen: list[int] = []
+    taken = np.zeros(problem.n_groups, bool)
+    while True:
+        f = problem.gamma(chosen)
+        if f.bounded and f.gamma <= problem.target * (1 + FEAS_TOL):
+            break
+        if limit is not None and len(chosen) >= limit:
+            break
+        if not f.bounded:
+            a = problem.rows[problem.probe_index(chosen)]
+            if len(a):
+                _, s, vt = np.linalg.svd(np.vstack([a, np.zeros((3, 3))]), full_matrices=False)
+                r = int(np.count_nonzero(s > REL_TOL * s[0]))
+                null = vt[r:]
+            else:
+                null = np.eye(3)
+            sc = problem.group_max(np.linalg.norm(problem.rows @ null.T, axis=1))
+        else:
+            sc = problem.scores(f.point / np.linalg.norm(f.point))
+        sc = np.where(taken, -np.inf, sc)
+        j = int(np.argmax(sc))
+        if taken[j]:
+            break
+        taken[j] = True
+        chosen.append(j)
+    raw = len(chosen)
+    if prune and limit is None:
+        chosen = problem.prune(chosen, {g: -i for i, g in enumerate(chosen)})
+    return _finish(problem, chosen, "greedy", raw)
+
+
+def _initial_directions(problem: CoverProblem, m: int) -> list[np.ndarray]:
+    dirs = list(sphere_directions(m))
+    try:
+        from scipy.spatial import HalfspaceIntersection
+
+        a = problem.rows
+        hs = np.vstack([np.column_stack([a, -problem.bound * np.ones(len(a))]),
+                        np.column_stack([-a, -problem.bound * np.ones(len(a))])])
+        v = HalfspaceIntersection(hs, np.zeros(3)).intersections
+        nv = np.linalg.norm(v, axis=1)
+        # The vertices farthest out carry the binding ranges; thousands of others add little.
+        top = np.argsort(-nv)[: max(m, 8)]
+        dirs += list(v[top] / nv[top, None])
+    except Exception:  # noqa: BLE001 - the sphere directions alone are a valid start
+        pass
+    return dirs
+
+
+@contextmanager
+def _quiet_stdout():
+    """Silence HiGHS's banner, which it writes to file descriptor 1 (it would corrupt CLI JSON)."""
+    import os
+    import sys
+
+    sys.stdout.flush()
+    try:
+        fd = sys.__stdout__.fileno()
+    except (AttributeError, ValueError, OSError):
+        yield
+        return
+    saved = os.dup(fd)
+    try:
+        with open(os.devnull, "w") as null:
+            os.dup2(null.fileno(), fd)
+            yield
+    finally:
+        os.dup2(saved, fd)
+        os.close(saved)
+
+
+def _solve_cover(problem: CoverProblem, directions, integer: bool, time_limit: float | None):
+    import cvxpy as cp
+
+    M = problem.cover_matrix(directions)
+    keep = np.asarray(M.sum(axis=1)).ravel() > 0
+    M = M[keep]
+    x = cp.Variable(problem.n_groups, boolean=integer) if integer else cp.Variable(problem.n_groups)
+    cons = [M @ x >= 1] if M.shape[0] else []
+    if not integer:
+        cons += [x >= 0, x <= 1]
+    prob = cp.Problem(cp.Minimize(cp.sum(x)), cons)
+    opts = {}
+    if time_limit is not None:
+        opts["time_limit"] = max(float(time_limit), 0.1)
+    opts["output_flag"] = False
+    try:
+        with _quiet_stdout():
+            prob.solve(solver=cp.HIGHS, **opts)
+    except cp.error.SolverError as exc:
+        raise SolverError(f"HiGHS failed: {exc}") from None
+    if prob.status not in ("optimal", "optimal_inaccurate"):
+        return None, None
+    return np.asarray(x.value, float), float(prob.value)
+
+
+def exact_milp(problem: CoverProblem, n_directions: int = 64, time_limit: float = 60.0, max_rounds: int = 500):
+    """Minimum hitting set by MILP with constraint generation (cvxpy + HiGHS).
+
+    Returns
+    -------
+    Selection
+        ``optimal`` is True when the MILP optimum over the generated ranges
+        passed the exact check within ``time_limit`` seconds; otherwise the
+        last incumbent is not returned and ``info["finished"]`` is False
+        (with ``info["lower_bound"]`` the last MILP optimum, a valid bound).
+    directions : list of (3,) float
+        The generated ranges (reusable for :func:`lp_lower_bound`).
+    """
+    t0 = time.perf_counter()
+    dirs = _initial_directions(problem, n_directions)
+    lb = problem.rank_lower_bound()
+    for rnd in range(1, max_rounds + 1):
+        left = time_limit - (time.perf_counter() - t0)
+        if left <= 0:
+            break
+        x, val = _solve_cover(problem, dirs, True, left)
+        if x is None:
+            break
+        lb = max(lb, int(round(val)))
+        chosen = np.flatnonzero(x > 0.5)
+        ok, f, new = problem.verify(chosen, all_vertices=True)
+        if ok:
+            sel = _finish(problem, chosen, "milp", len(chosen), optimal=True, rounds=rnd, ranges=len(dirs),
+                          finished=True, lower_bound=lb)
+            return sel, dirs
+        dirs += new
+    return Selection(np.zeros(0, int), np.zeros(0, int), math.inf, problem.target, "milp", False, 0, False,
+                     {"finished": False, "lower_bound": lb, "ranges": len(dirs)}), dirs
+
+
+def lp_lower_bound(problem: CoverProblem, directions=None, n_directions: int = 256) -> tuple[float, int]:
+    """LP relaxation of the hitting set over finitely many ranges.
+
+    Any finite family of ranges relaxes the problem, so the LP optimum (and its
+    ceiling) bounds the optimum count from below. The rank bound (3 for single
+    probes) is applied to the integer bound.
+
+    Returns
+    -------
+    lp_value : float
+    integer_bound : int
+        ``max(rank bound, ceil(lp_value))``.
+    """
+    from scipy.optimize import linprog
+
+    dirs = list(directions) if directions is not None else _initial_directions(problem, n_directions)
+    M = problem.cover_matrix(dirs)
+    M = M[np.asarray(M.sum(axis=1)).ravel() > 0]
+    # scipy's HiGHS LP takes the sparse incidence directly (cvxpy would densify the canonicalisation).
+    res = linprog(np.ones(problem.n_groups), A_ub=-M, b_ub=-np.ones(M.shape[0]), bounds=(0, 1), method="highs")
+    if res.status != 0:
+        raise SolverError(f"the LP relaxation did not solve: {res.message}")
+    val = float(res.fun)
+    return val, max(problem.rank_lower_bound(), int(math.ceil(val - 1e-6)))
+
+
+METHODS = {"bg": bronnimann_goodrich, "greedy": greedy_deepest_cut}
+
+
+def select_probes(probes: ProbeSet, eps: float, target: float, methods=("bg", "greedy"), seed=0,
+                  milp_limit: int = 0, time_limit: float = 30.0) -> Selection:
+    """The fewest probes found by ``methods`` with ``Gamma <= target``.
+
+    ``milp_limit``: also run :func:`exact_milp` when there are at most that
+    many groups. Ties are broken by the lower ``Gamma``.
+    """
+    problem = CoverProblem(probes, eps, target)
+    found = []
+    for m in methods:
+        fn = METHODS[m]
+        found.append(fn(problem, seed=seed) if m == "bg" else fn(problem))
+    if problem.n_groups <= milp_limit:
+        s, _ = exact_milp(problem, time_limit=time_limit)
+        if s.feasible:
+            found.append(s)
+    found = [s for s in found if s.feasible]
+    if not found:
+        raise SolverError("no selection method found a feasible probe set")
+    return min(found, key=lambda s: (s.count, s.gamma))
+
+
+def best_subset_of_size(probes: ProbeSet, eps: float, k: int, seed=0, steps: int = 14) -> Selection:
+    """The lowest ``Gamma`` found with ``k`` probes (groups).
+
+    Starts from the deepest-cut greedy set of size ``k``, then bisects on the
+    target (geometric mean of the bracket) with BG and greedy, and fills the
+    best set found up to ``k`` groups by deepest cuts.
+    """
+    e = require_eps(eps)
+    full = farthest_point(probes.rows, 2 * e)
+    if not full.bounded:
+        raise InvalidInputError("the candidate probes leave S unbounded: no subset can reach a finite quality")
+    base = CoverProblem(probes, e, full.gamma)
+    if k >= base.n_groups:
+        sel = _finish(base, range(base.n_groups), "all", base.n_groups)
+        return replace(sel, target=sel.gamma)
+    g0 = greedy_deepest_cut(base, prune=False, limit=k)
+    best_groups, best_gamma = list(np.searchsorted(base.labels, g0.groups)), g0.gamma
+    lo, hi = full.gamma, best_gamma
+    if math.isfinite(hi):
+        for _ in range(steps):
+            if hi <= lo * (1 + 1e-6):
+                break
+            mid = math.sqrt(lo * hi)
+            pr = CoverProblem(probes, e, mid)
+            cands = [bronnimann_goodrich(pr, seed=seed), greedy_deepest_cut(pr)]
+            cands = [s for s in cands if s.feasible and s.count <= k]
+            if cands:
+                s = min(cands, key=lambda s: s.gamma)
+                best_groups = list(np.searchsorted(base.labels, s.groups))
+                best_gamma = s.gamma
+                hi = min(mid, s.gamma)
+            else:
+                lo = mid
+    # Fill up to k by deepest cuts: adding probes never increases Gamma.
+    chosen = list(best_groups)
+    taken = np.zeros(base.n_groups, bool)
+    taken[chosen] = True
+    while len(chosen) < k:
+        f = base.gamma(chosen)
+        if not f.bounded:
+            w = f.free_direction
+        else:
+            w = f.point / np.linalg.norm(f.point)
+        sc = np.where(taken, -np.inf, base.scores(w))
+        j = int(np.argmax(sc))
+        taken[j] = True
+        chosen.append(j)
+    sel = _finish(base, chosen, "best-of-size", len(chosen))
+    return replace(sel, target=sel.gamma, feasible=math.isfinite(sel.gamma))
