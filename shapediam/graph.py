@@ -37,7 +37,7 @@ from .errors import InvalidInputError
 from .io import Part
 from .polygon import Polygon
 from .squeeze import TransferFunction, transfer_function
-from .tolerance import length_tol
+from .tolerance import ANGLE_TOL, length_tol
 
 __all__ = [
     "IntervalSet",
@@ -321,7 +321,9 @@ class PartLibrary:
             nu = su[i] if i < len(su) else PI
             nv = sv[j] if j < len(sv) else PI
             nxt = min(nu, nv)
-            if nxt > x and abs(d[cu] - d[cv]) > threshold:
+            # Break points of two parts within ANGLE_TOL are one (tolerance
+            # policy): the hair between them is rounding, not a resolving set.
+            if nxt - x > ANGLE_TOL and abs(d[cu] - d[cv]) > threshold:
                 out.append((x, nxt))
             if nxt >= PI:
                 break

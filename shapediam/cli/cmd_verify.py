@@ -1,0 +1,25 @@
+"""``shapediam verify PARTS PLAN``: exact check of a plan (exit 1 when wrong)."""
+
+from __future__ import annotations
+
+from ..io import read_parts
+from ..plan import read_plan
+from ..verify import verify_plan
+from ._common import add_output_option, emit, positive_float
+
+
+def register(sub) -> None:
+    p = sub.add_parser("verify", help="check a plan for every part, orientation and reading")
+    p.add_argument("parts", metavar="PARTS", help="parts file (.json)")
+    p.add_argument("plan", metavar="PLAN", help="plan file (.json), as written by 'shapediam plan'")
+    p.add_argument("--eps", type=positive_float, default=None, help="sensor error bound (default: the plan's eps)")
+    add_output_option(p)
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    parts = read_parts(args.parts)
+    plan = read_plan(args.plan)
+    rep = verify_plan(parts, plan, eps=args.eps)
+    emit(rep.to_json(), args)
+    return 0 if rep.correct else 1
