@@ -153,7 +153,7 @@ def lemma2_perimeter(d: DiameterFunction, j: int) -> float:
     return float(lemma2_perimeters(d)[j])
 
 
-def phi_t_from_diameter(d: DiameterFunction, method: str = "lemma2") -> tuple[np.ndarray, np.ndarray]:
+def phi_t_from_diameter(d: DiameterFunction, method: str = "slopes") -> tuple[np.ndarray, np.ndarray]:
     """Recover ``(Phi, t)`` from a diameter function alone (Theorem 2, "only if").
 
     Transitions where ``d`` does not actually change sinusoid (``t`` within
@@ -164,9 +164,11 @@ def phi_t_from_diameter(d: DiameterFunction, method: str = "lemma2") -> tuple[np
     ----------
     d : DiameterFunction
         Only its pieces are used, never ``d.polygon``.
-    method : {"lemma2", "slopes"}
-        Lemma 2's formula, or the jump of the one-sided derivatives (the two
-        agree for every valid d; the test-suite checks it).
+    method : {"slopes", "lemma2"}
+        The jump of the one-sided derivatives at each transition (default),
+        or Lemma 2's formula. They are equal for every valid d, but Lemma 2
+        divides by ``sin(phi_{j+1} - phi_j)``, which amplifies rounding in the
+        pieces when two transitions are close; the slope jump does not.
 
     Returns
     -------

@@ -47,3 +47,28 @@ ALL = {
     "far_triangle": FAR_TRIANGLE,
     "tiny_triangle": TINY_TRIANGLE,
 }
+
+# -- appended for the diameter-function hardening and exact checks (issue 2) --
+# Parallel edges in every orientation: a hexagon that is not regular.
+IRREGULAR_HEXAGON = [[0, 0], [3, 0], [4, 1], [3.5, 2.5], [0.5, 2.5], [-0.5, 1]]
+# Far from the origin and tiny, with parallel edges and an obtuse angle.
+FAR_RECTANGLE = [[1e6, 1e6], [1e6 + 2.0, 1e6], [1e6 + 2.0, 1e6 + 1.0], [1e6, 1e6 + 1.0]]
+FAR_HEXAGON = [[x + 1e6, y - 1e6] for x, y in IRREGULAR_HEXAGON]
+TINY_RECTANGLE = [[0, 0], [2e-4, 0], [2e-4, 1e-4], [0, 1e-4]]
+TINY_OBTUSE = [[0, 0], [5e-4, 0], [1e-4, 1e-4]]
+# Integer polygons with right angles (kinks whose one-sided slope is zero)
+# and with several parallel pairs, for the exact checks.
+MORE_INTEGER_POLYGONS = {
+    "right_isosceles": [[0, 0], [2, 0], [0, 2]],
+    "right_kite": [[0, 0], [3, 0], [3, 1], [0, 3]],
+    "octagon": [[1, 0], [3, 0], [4, 1], [4, 3], [3, 4], [1, 4], [0, 3], [0, 1]],
+    "parallelogram": [[0, 0], [3, 0], [4, 2], [1, 2]],
+    "heptagon": [[0, 0], [4, 0], [6, 1], [7, 3], [5, 5], [2, 5], [-1, 2]],
+}
+HARD = {
+    "irregular_hexagon": IRREGULAR_HEXAGON,
+    "far_rectangle": FAR_RECTANGLE,
+    "far_hexagon": FAR_HEXAGON,
+    "tiny_rectangle": TINY_RECTANGLE,
+    "tiny_obtuse": TINY_OBTUSE,
+}
