@@ -6,7 +6,10 @@ import numpy as np
 import pytest
 from hypothesis import given
 
+from hypothesis import strategies as st
+
 from shapediam import DegenerateGeometryError, GeometryError, Polygon
+from shapediam.polygon import convex_hull, is_strictly_convex_ccw
 from tests import shapes
 from tests.strategies import convex_polygons
 
@@ -68,3 +71,77 @@ def test_far_and_tiny_parts_keep_shape():
     assert far.area == pytest.approx(0.4, rel=1e-9)
     tiny = Polygon(shapes.TINY_TRIANGLE)
     assert tiny.area == pytest.approx(0.4e-8, rel=1e-9)
+
+
+# -- the vectorised hull -------------------------------------------------------------
+def _reference_hull(points):
+    """Andrew's monotone chain with the package's turn test, one point at a time."""
+    from shapediam.polygon import _turn_is_left
+
+    pts = np.asarray(points, float)
+    c = (pts.min(axis=0) + pts.max(axis=0)) / 2
+    srt = sorted(map(tuple, pts - c))
+
+    def chain(seq):
+        out = []
+        for p in seq:
+            p = np.array(p)
+            while len(out) >= 2 and not _turn_is_left(out[-2], out[-1], p):
+                out.pop()
+            if out and np.allclose(out[-1], p, rtol=0, atol=0):
+                continue
+            out.append(p)
+        return out
+
+    lo, up = chain(srt), chain(srt[::-1])
+    return np.array(lo[:-1] + up[:-1]) + c
+
+
+@given(convex_polygons(), st.integers(0, 2**31))
+def test_hull_of_shuffled_points_with_interior_points_is_the_polygon(P, seed):
+    rng = np.random.default_rng(seed)
+    inner = P.centroid + (P.vertices - P.centroid) * rng.uniform(0, 0.99, (P.n, 1))
+    pts = np.vstack([P.vertices, inner, P.vertices[:2]])
+    rng.shuffle(pts)
+    Q = Polygon(pts)
+    assert Q.hull_used and Q.n == P.n
+    np.testing.assert_array_equal(Q.vertices, P.vertices)  # same start vertex, same points
+
+
+@given(st.integers(0, 2**31), st.integers(3, 40), st.sampled_from([1.0, 1e-4, 1e6]))
+def test_hull_matches_reference_monotone_chain(seed, n, scale):
+    rng = np.random.default_rng(seed)
+    pts = rng.integers(-4, 5, size=(n, 2)).astype(float) * scale  # many collinear and repeated points
+    try:
+        ref = _reference_hull(pts)
+    except Exception:  # pragma: no cover - the reference only fails on degenerate sets
+        ref = None
+    if ref is None or len(ref) < 3:
+        with pytest.raises(DegenerateGeometryError):
+            Polygon(pts)
+        return
+    # The reference adds the centre back, so allow its rounding.
+    np.testing.assert_allclose(convex_hull(pts), ref, rtol=0, atol=1e-12 * scale)
+
+
+def test_convex_input_fast_path_keeps_points_and_order():
+    n = 20_001
+    a = 2 * math.pi * np.arange(n) / n
+    pts = np.column_stack([np.cos(a), 2 * np.sin(a)]) + [1e6, -1e6]
+    for seq in (pts, pts[::-1], np.roll(pts, 777, axis=0)):
+        P = Polygon(seq)
+        assert not P.hull_used and P.n == n
+        assert np.all(np.isin(P.vertices, pts))
+        np.testing.assert_array_equal(P.vertices[0], pts[np.lexsort((pts[:, 1], pts[:, 0]))[0]])
+    assert Polygon(pts[::-1]).area > 0
+
+
+def test_convex_hull_and_is_strictly_convex_agree():
+    assert is_strictly_convex_ccw(shapes.UNIT_SQUARE)
+    assert not is_strictly_convex_ccw(shapes.UNIT_SQUARE[::-1])
+    assert not is_strictly_convex_ccw([[0, 0], [1, 0], [2, 0], [1, 1]])
+    # A pentagram's vertices turn left everywhere but wind twice.
+    star = [[math.cos(4 * math.pi * k / 5), math.sin(4 * math.pi * k / 5)] for k in range(5)]
+    assert not is_strictly_convex_ccw(star)
+    P = Polygon(star)
+    assert P.hull_used and P.n == 5
