@@ -308,3 +308,24 @@ def exact_readings(polygon: Polygon, probes: ProbeSet, o) -> tuple[np.ndarray, n
         out[k] = (r[0] - T) * float(probes.normals[k] @ l)
         hit[k] = r[1]
     return out, hit
+
+
+def grid_probes(polygon: Polygon, sigma: float, per_edge: int, norm="2") -> ProbeSet:
+    """``per_edge`` probes evenly spread over the strip-valid stretch of every edge.
+
+    The candidates for testing 4.2's claim that the end probes contain the
+    optimal placement (a discretised continuum of placements).
+    """
+    w = strip_halfwidth(sigma, norm)
+    L = polygon.edge_lengths
+    ei, fr = [], []
+    for i in range(polygon.n):
+        if L[i] < 2 * w:
+            continue
+        a = w / L[i]
+        for t in np.linspace(a, 1 - a, per_edge):
+            ei.append(i), fr.append(t)
+    return probes_on_edges(polygon, np.array(ei, int), np.array(fr))
+
+
+__all__ += ["grid_probes"]

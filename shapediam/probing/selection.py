@@ -602,3 +602,37 @@ def best_subset_of_size(probes: ProbeSet, eps: float, k: int, seed=0, steps: int
         chosen.append(j)
     sel = _finish(base, chosen, "best-of-size", len(chosen))
     return replace(sel, target=sel.gamma, feasible=math.isfinite(sel.gamma))
+
+
+def exhaustive_minimum(probes: ProbeSet, eps: float, target: float, max_size: int | None = None) -> Selection:
+    """The minimum feasible subset by trying every subset in order of size (tiny sets only).
+
+    The yardstick for the MILP: ``O(2^G)`` exact checks.
+    """
+    import itertools
+
+    problem = CoverProblem(probes, eps, target)
+    G = problem.n_groups
+    for size in range(1, (max_size or G) + 1):
+        for comb in itertools.combinations(range(G), size):
+            if problem.verify(list(comb))[0]:
+                return _finish(problem, comb, "exhaustive", size, optimal=True)
+    raise SolverError("no subset is feasible")
+
+
+def best_subset_exhaustive(probes: ProbeSet, eps: float, k: int) -> Selection:
+    """The lowest ``Gamma`` over every ``k``-subset (tiny sets only)."""
+    import itertools
+
+    e = require_eps(eps)
+    best, arg = math.inf, None
+    for comb in itertools.combinations(range(len(probes)), k):
+        g = farthest_point(probes.rows[list(comb)], 2 * e).gamma
+        if g < best:
+            best, arg = g, comb
+    if arg is None:
+        raise InvalidInputError(f"no {k}-subset leaves S bounded")
+    return Selection(np.array(arg, int), probes.groups[list(arg)], best, best, "exhaustive-size", True, k, True, {})
+
+
+__all__ += ["exhaustive_minimum", "best_subset_exhaustive"]
