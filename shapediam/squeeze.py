@@ -17,6 +17,7 @@ import numpy as np
 
 from .diameter import DiameterFunction, diameter_function
 from .polygon import Polygon
+from .tolerance import length_tol
 
 __all__ = ["TransferFunction", "transfer_function"]
 
@@ -121,6 +122,26 @@ class TransferFunction:
             if end > s[i]:
                 out.append((float(s[i]), end, float(z[i]), float(dz[i])))
         return out
+
+    def sigma_steps(self, scale_tol: float | None = None) -> list[tuple[float, float, float]]:
+        """Steps of sigma, ``(start, end, diameter)``, adjacent equal steps merged.
+
+        Footnote 10 of Rao & Goldberg: sigma has at most ``|Gamma|`` steps, fewer
+        when adjacent steps of Gamma end at equal diameters. Equal means within
+        the length tolerance of the part (``scale_tol`` overrides it).
+        """
+        tol = length_tol(self.d.scale) if scale_tol is None else float(scale_tol)
+        out: list[list[float]] = []
+        for s, e, _, dz in self.steps():
+            if out and abs(out[-1][2] - dz) <= tol:
+                out[-1][1] = e
+            else:
+                out.append([s, e, dz])
+        if len(out) > 1 and abs(out[-1][2] - out[0][2]) <= tol:
+            # The last step wraps into the first: one step of the circle.
+            last = out.pop()
+            out[0] = [last[0], out[0][1] + PI, out[0][2]]
+        return [tuple(map(float, r)) for r in out]
 
     def __repr__(self) -> str:
         return f"TransferFunction(steps={self.n_steps})"
