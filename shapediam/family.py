@@ -402,6 +402,17 @@ class Theorem3Construction:
     repaired : bool or None
         True when the proof's vertex order was not convex and the faces were
         sorted by orientation instead.
+    edges : dict
+        The edge vectors CB, AB*, AD*, CD of P, ``(2,)`` float each.
+    changed : bool
+        Whether P' differs from P. When CB is parallel to AD* and AB* to CD
+        (every centrally symmetric P) each length moved to a twin comes
+        straight back and P' = P for every choice of F', E'.
+    proof_vertices : (k, 2) float or None
+        P' in the proof's vertex order A, E', B*', ..., B', F', C, G', D', ...,
+        D*', H' (paper case only). Under the proof's WLOG ordering the turn
+        at E' (from AB* to the new edge parallel to DC) is clockwise, so this
+        order is never convex and the repair is always needed.
     """
 
     polygon: Polygon | None
@@ -411,6 +422,9 @@ class Theorem3Construction:
     points: dict | None
     lengths: dict | None
     repaired: bool | None
+    edges: dict = None
+    changed: bool = False
+    proof_vertices: np.ndarray | None = None
 
 
 def _unit(v):
@@ -505,7 +519,7 @@ def theorem3_construction(polygon, f1: float = 0.5, f2: float = 0.5) -> Theorem3
             move(k, s_k)
     poly = fam.member(np.clip(a, 0, fam.t)) if feasible else None
 
-    points = lengths = repaired = None
+    points = lengths = repaired = proof_vertices = None
     if not shared and case == "paper" and feasible:
         B, Bs, D, Ds = V[iB], V[iBs], V[iD], V[iDs]
         u3, u4 = _unit(vec["AD*"]), _unit(vec["CD"])  # D*A and CD directions
@@ -539,8 +553,11 @@ def theorem3_construction(polygon, f1: float = 0.5, f2: float = 0.5) -> Theorem3
         right = [V[(iBs + k) % n] + (Bp - B) for k in range((iB - iBs) % n + 1)]
         left = [V[(iD + k) % n] + (Dp - D) for k in range((iDs - iD) % n + 1)]
         seq = [A, Ep] + right + [F, C, G] + left + [H]
-        repaired = not _convex_sequence(np.array(seq), P.size)
-    return Theorem3Construction(poly, feasible, case, moved, points, lengths, repaired)
+        proof_vertices = np.array(seq)
+        repaired = not _convex_sequence(proof_vertices, P.size)
+    changed = poly is not None and not _same_polygon(poly, P)
+    return Theorem3Construction(poly, feasible, case, moved, points, lengths, repaired,
+                                {k: np.array(v) for k, v in vec.items()}, changed, proof_vertices)
 
 
 def _convex_sequence(pts: np.ndarray, scale: float) -> bool:

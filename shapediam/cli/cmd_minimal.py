@@ -1,0 +1,43 @@
+"""``shapediam minimal PARTS [--all] [--method ...]`` and ``minimal --segments SEGS`` (spec.md)."""
+
+from __future__ import annotations
+
+from ..errors import InvalidInputError
+from ..io import read_json, read_parts
+from ..minimal import METHODS, minimal_from_segments, minimal_polygons
+from ..segments import parse_segments
+from ._common import add_output_option, emit
+
+
+def register(sub) -> None:
+    p = sub.add_parser("minimal", help="minimal polygons (no parallel edges) with a part's diameter function, "
+                                       "or a convex arrangement of segments")
+    p.add_argument("parts", metavar="PARTS", nargs="?", help="parts file (.json)")
+    p.add_argument("--segments", metavar="SEGS", help='segments file: {"segments": [[length, angle], ...]} '
+                                                       'or {"vectors": [[dx, dy], ...]}')
+    p.add_argument("--all", action="store_true", help="every minimal polygon up to translation")
+    p.add_argument("--method", choices=METHODS, default="mitm", help="search method (default mitm)")
+    add_output_option(p)
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    if (args.parts is None) == (args.segments is None):
+        raise InvalidInputError("give either PARTS or --segments SEGS (exactly one)")
+    if args.segments is not None:
+        seg = parse_segments(read_json(args.segments, "segments file"), f"segments file {args.segments!r}")
+        res, arrs = minimal_from_segments(seg, method=args.method, all_solutions=args.all)
+        rec = {"exists": bool(arrs), "vertices": arrs[0].to_list() if arrs else None,
+               "signs": list(arrs[0].signs) if arrs else None, "order": list(arrs[0].order) if arrs else None,
+               "exact": seg.exact, "method": res.method, "certified": res.certified}
+        if args.all:
+            rec["arrangements"] = [a.to_list() for a in arrs]
+        emit(rec, args)
+        return 0
+    out = []
+    for part in read_parts(args.parts):
+        r = minimal_polygons(part.polygon, all_solutions=args.all, method=args.method)
+        out.append({"name": part.name, "exists": r.exists, "polygons": [q.to_list() for q in r.polygons],
+                    "method": r.result.method, "certified": r.result.certified})
+    emit(out, args)
+    return 0

@@ -1,0 +1,208 @@
+"""Theorem 3 of Rao & Goldberg: the family of polygons with one diameter function."""
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
+from scipy import stats
+
+from shapediam import Polygon, UniqueFamilyError, diameter_function
+from shapediam.family import PolygonFamily, distinct_polygons, is_family_member, theorem3_construction
+from shapediam.minimal import closing_signs, problem_from_diameter
+from shapediam.tolerance import length_tol
+from tests import shapes
+from tests.strategies import convex_polygons
+
+NON_TRIVIAL = [k for k in shapes.ALL if k not in ("unit_square", "rectangle", "parallelogram")]
+
+
+def _family(P):
+    try:
+        return PolygonFamily.from_polygon(P)
+    except UniqueFamilyError:
+        return None
+
+
+@pytest.mark.parametrize("name", ["unit_square", "rectangle", "parallelogram"])
+def test_parallelograms_are_unique(name):
+    with pytest.raises(UniqueFamilyError, match="parallelogram"):
+        PolygonFamily.from_polygon(Polygon(shapes.ALL[name]))
+
+
+@given(convex_polygons(min_n=3, max_n=10))
+def test_polytope_has_dimension_Z_minus_2_and_contains_the_input(P):
+    fam = _family(P)
+    assume(fam is not None)
+    N = fam.null_basis
+    assert fam.dimension == fam.Z - 2 == N.shape[1]
+    assert np.allclose(fam._U.T @ N, 0, atol=1e-12)
+    a = fam.params_of(P)
+    assert fam.is_feasible(a)
+    # the centre t/2 is strictly inside the box: the affine slice is full-dimensional
+    assert fam.is_feasible(fam.centre) and np.all(fam.centre > 0) and np.all(fam.centre < fam.t)
+    Q = fam.member(a)
+    assert abs(Q.area - P.area) <= 1e-8 * P.size**2 and Q.n == P.n
+
+
+@given(convex_polygons(min_n=3, max_n=10), st.integers(0, 2**31))
+def test_sampled_members_are_convex_distinct_with_the_same_d(P, seed):
+    fam = _family(P)
+    assume(fam is not None)
+    d = diameter_function(P)
+    members = fam.sample(4, seed=seed)
+    assert len(members) == 4 and distinct_polygons(members)
+    for Q in members:
+        assert is_family_member(Q, d)
+
+
+@given(convex_polygons(min_n=3, max_n=8))
+def test_extreme_members_are_polytope_vertices_and_include_every_minimal_polygon(P):
+    fam = _family(P)
+    assume(fam is not None)
+    d = diameter_function(P)
+    E = fam.extreme_params()
+    assert len(E) >= 2
+    tol = 10 * length_tol(fam.scale)
+    for a in E:
+        assert fam.is_feasible(a)
+        at_bound = np.sum((np.abs(a) <= tol) | (np.abs(a - fam.t) <= tol))
+        assert at_bound >= fam.Z - 2
+        assert is_family_member(fam.member(a), d)
+    sols = closing_signs(problem_from_diameter(d), "brute", all_solutions=True).solutions
+    assert len(fam.minimal_params()) == len(sols)
+
+
+@given(convex_polygons(min_n=3, max_n=10))
+def test_centrally_symmetric_member(P):
+    fam = _family(P)
+    assume(fam is not None)
+    Z = fam.centrally_symmetric()
+    assert is_family_member(Z, diameter_function(P))
+    # point reflection is a translate of itself
+    c = Z.vertices.mean(axis=0)
+    refl = 2 * c - Z.vertices
+    dist = np.min(np.hypot(*(refl[:, None, :] - Z.vertices[None, :, :]).transpose(2, 0, 1)), axis=1)
+    assert np.all(dist <= 1e-9 * Z.size) and Z.n_parallel_pairs == Z.n // 2
+
+
+@pytest.mark.parametrize("method", ["rejection", "hit-and-run"])
+def test_sampling_is_uniform_on_a_triangles_segment(method):
+    # Z = 3: the polytope is a segment; a_0 is an affine coordinate on it
+    fam = PolygonFamily.from_polygon(Polygon(shapes.INTEGER_POLYGONS["triangle"]))
+    E = fam.extreme_params()
+    assert len(E) == 2
+    A = fam.sample_params(800, seed=7, method=method)
+    s = (A[:, 0] - E[0, 0]) / (E[1, 0] - E[0, 0])
+    assert stats.kstest(s, "uniform").pvalue > 0.01
+    assert np.all((s >= -1e-9) & (s <= 1 + 1e-9))
+
+
+def test_hit_and_run_matches_rejection_in_higher_dimension():
+    P = Polygon.regular(7, phase=0.1)
+    fam = PolygonFamily.from_polygon(P)
+    a = fam.sample_params(1500, seed=1, method="rejection").mean(axis=0)
+    b = fam.sample_params(1500, seed=2, method="hit-and-run").mean(axis=0)
+    assert np.max(np.abs(a - b)) < 0.08 * fam.t.max()
+
+
+# -- the proof's construction -------------------------------------------------------------------------
+# Moves far below 1e-3 of an edge create edges whose direction, read back from
+# float vertices, is not resolvable at ANGLE_TOL: outside the tolerance policy.
+FRACTIONS = st.one_of(st.just(0.0), st.just(1.0), st.floats(1e-3, 1.0))
+
+
+@given(convex_polygons(min_n=3, max_n=10), FRACTIONS, FRACTIONS)
+def test_theorem3_construction_gives_members_and_the_proved_lengths(P, f1, f2):
+    fam = _family(P)
+    assume(fam is not None)
+    d = diameter_function(P)
+    c = theorem3_construction(P, f1, f2)
+    if not c.feasible:
+        return
+    assert is_family_member(c.polygon, d)
+    if c.case == "paper":
+        L = c.lengths
+        tol = 1e-9 * P.size
+        assert abs(L["|H'D*'|"] + L["|B'F'|"] - L["|AD*|"]) <= tol
+        assert abs(L["|G'D'|"] + L["|E'B*'|"] - L["|DC|"]) <= tol
+        assert L["closure_gap_right"] <= tol and L["closure_gap_left"] <= tol
+
+
+def _parallel(u, v):
+    return abs(u[0] * v[1] - u[1] * v[0]) <= 1e-9 * np.hypot(*u) * np.hypot(*v)
+
+
+@given(convex_polygons(min_n=3, max_n=10), st.floats(0.0, 1.0))
+def test_small_choices_work_and_give_new_polygons_unless_the_edges_pair_up(P, u):
+    fam = _family(P)
+    assume(fam is not None)
+    d = diameter_function(P)
+    eps = 1e-3
+    polys = []
+    for f in (eps * (0.2 + u), eps * (0.6 + u)):
+        c = theorem3_construction(P, f, f)
+        assert c.feasible
+        assert is_family_member(c.polygon, d)
+        polys.append(c.polygon)
+    e = c.edges
+    paired = c.case != "shared" and _parallel(e["CB"], e["AD*"]) and _parallel(e["AB*"], e["CD"])
+    # the proof's P' is P itself when the four edges at A and C are two parallel pairs
+    assert c.changed == (not paired)
+    assert distinct_polygons(polys) == (not paired)
+
+
+def test_construction_is_a_no_op_on_centrally_symmetric_polygons_but_the_family_is_not():
+    P = Polygon(shapes.REGULAR_HEXAGON).rotated(0.05)
+    for f1, f2 in [(0.1, 0.2), (0.5, 0.5), (1.0, 0.3)]:
+        c = theorem3_construction(P, f1, f2)
+        assert c.feasible and not c.changed
+    fam = PolygonFamily.from_polygon(P)
+    assert fam.dimension == 1 and distinct_polygons([P] + fam.sample(3, seed=0))
+
+
+FIG6_POLYGON = [[0.0, 0.0], [2.6, 0.4], [3.4, 1.6], [3.1, 3.3], [1.2, 4.1], [-0.6, 2.9], [-0.8, 1.2]]
+
+
+@given(convex_polygons(min_n=4, max_n=10, parallel_edges=False), FRACTIONS, FRACTIONS)
+def test_in_the_papers_case_the_proofs_vertex_order_always_needs_the_repair(P, f1, f2):
+    fam = _family(P)
+    assume(fam is not None)
+    c = theorem3_construction(P, f1, f2)
+    assume(c.case == "paper" and c.feasible and c.changed)
+    # with E' strictly inside AB* (or F' inside CB) the turn there is clockwise;
+    # moving both edges whole (f1 = f2 = 1) removes those corners
+    if min(f1, f2) < 1:
+        assert c.repaired is True
+    # the repair (faces sorted by orientation) keeps the proof's edge vectors
+    seq = c.proof_vertices
+    e = np.roll(seq, -1, axis=0) - seq
+    e = e[np.hypot(e[:, 0], e[:, 1]) > 1e-9 * P.size]
+    order = np.argsort(np.remainder(np.arctan2(e[:, 1], e[:, 0]), 2 * math.pi), kind="stable")
+    pts = np.vstack([[0, 0], np.cumsum(e[order], axis=0)[:-1]])
+    Q = Polygon(pts)
+    assert abs(Q.area - c.polygon.area) <= 1e-9 * P.size**2 and Q.n == c.polygon.n
+
+
+def test_paper_case_points_lie_where_the_proof_puts_them():
+    P = Polygon(FIG6_POLYGON)
+    c = theorem3_construction(P, 0.2, 0.2)
+    assert c.case == "paper" and c.feasible and c.changed and c.repaired
+    pts = c.points
+    def on_segment(p, a, b):
+        return abs(np.cross(b - a, p - a)) <= 1e-12 and -1e-12 <= np.dot(p - a, b - a) <= np.dot(b - a, b - a) + 1e-12
+
+    assert on_segment(pts["F'"], pts["C"], pts["B"]) and on_segment(pts["E'"], pts["A"], pts["B*"])
+    # F' on CB, E' on AB*, CG' equal and parallel to B*E', AH' to BF'
+    assert np.allclose(pts["G'"] - pts["C"], pts["E'"] - pts["B*"])
+    assert np.allclose(pts["H'"] - pts["A"], pts["F'"] - pts["B"])
+
+
+def test_arbitrary_choice_of_F_and_E_can_fail():
+    # the proof says F', E' can be chosen anywhere on CB, AB*; on the house the
+    # compensating split of AD* / DC would need more than the edge's length
+    c = theorem3_construction(Polygon(shapes.HOUSE), 0.3, 0.6)
+    assert not c.feasible and c.polygon is None
+    over = [k for k, s in c.moved.items() if s > 0 and k in ("AD*", "CD")]
+    assert over
