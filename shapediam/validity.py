@@ -737,12 +737,17 @@ def is_valid_diameter_function(f) -> bool:
 
 
 def polygon_from_slope_jumps(transitions, jumps) -> Polygon:
-    """The centrally symmetric polygon with ``t = jumps`` at ``transitions``.
+    """A polygon with ``t = jumps`` at ``transitions``: the centrally symmetric one.
 
     Edges ``jumps[j] / 2`` in direction ``transitions[j]`` and again in the
-    opposite direction, sorted by direction; centred at the origin. Its
+    opposite direction, sorted by direction, centred at the origin. Its
     diameter function is the unique period-pi function with these slope jumps
     (corrected Theorem 1; compare Theorem 2 of [1]_: (Phi, t) fix d).
+
+    A half-edge at or below the resolution of the tolerance policy would be
+    dropped by the hull, so such a jump is put whole on one side and the two
+    longest non-parallel edge pairs are made slightly unequal to close the
+    polygon (Theorem 3 of [1]_: only ``a_j + b_j = t_j`` matters).
 
     Parameters
     ----------
@@ -763,9 +768,25 @@ def polygon_from_slope_jumps(transitions, jumps) -> Polygon:
         raise InvalidDiameterFunctionError("every slope jump must be positive: it is the edge length t(phi)")
     order = np.argsort(mod_pi(phi))
     phi, c = mod_pi(phi)[order], c[order]
-    half = 0.5 * c[:, None] * _direction(phi)
-    vec = np.vstack([half, -half])
-    start = -0.5 * half.sum(axis=0)
+    e = _direction(phi)
+    # s_j = a_j - b_j: the difference of the two parallel edges' lengths.
+    thr = 8 * length_tol(0.5 * c.sum())
+    s = np.where(0.5 * c <= thr, c, 0.0)
+    if np.any(s):
+        p = int(np.argmax(c))
+        q = int(np.argmax(c * np.abs(np.sin(phi - phi[p]))))
+        w = (s[:, None] * e).sum(axis=0)
+        A = np.column_stack([e[p], e[q]])
+        if p == q or abs(np.linalg.det(A)) < 1e-3:
+            raise InvalidDiameterFunctionError("cannot place the tiny edges: no two long non-parallel edges")
+        sp_, sq_ = np.linalg.solve(A, -w)
+        s[p], s[q] = sp_, sq_
+        if abs(sp_) > c[p] - 2 * thr or abs(sq_) > c[q] - 2 * thr:
+            raise InvalidDiameterFunctionError("cannot place the tiny edges within the long ones")
+    a, b = 0.5 * (c + s), 0.5 * (c - s)
+    vec = np.vstack([a[:, None] * e, -b[:, None] * e])
+    vec = vec[np.concatenate([a, b]) > 0]
+    start = -0.5 * (a[:, None] * e).sum(axis=0)
     return Polygon.from_edge_vectors(vec, start=start)
 
 
@@ -924,44 +945,62 @@ class FunctionComparison:
 
     Attributes
     ----------
-    same_transitions : bool
-        Equal transition sets on S^1 (within ANGLE_TOL).
-    max_vector_error : float
-        Largest ``|u_f - u_g|`` over the common pieces, relative to ``scale``.
+    max_error : float
+        ``sup |f - g|`` over S^1 relative to ``scale``, computed exactly piece
+        by piece on the common refinement of the breakpoints.
     max_sample_error : float
-        Largest ``|f - g|`` at the sample angles, relative to ``scale``.
+        Largest ``|f - g|`` at evenly spaced angles, relative to ``scale``
+        (an independent check of the exact value).
+    same_transitions : bool
+        Equal transition sets on S^1 within ANGLE_TOL. Informational: the
+        orientation of an edge only a few length tolerances long is known to
+        float precision only to ~1e-16 * size / length, more than ANGLE_TOL,
+        while the functions still agree within the length tolerance.
     scale : float
     """
 
-    same_transitions: bool
-    max_vector_error: float
+    max_error: float
     max_sample_error: float
+    same_transitions: bool
     scale: float
 
     @property
     def equal(self) -> bool:
-        """Same transitions and same sinusoids within the tolerance policy."""
+        """Equal within the tolerance policy: ``sup |f - g| <= REL_TOL * scale``."""
         tol = length_tol(1.0)
-        return self.same_transitions and self.max_vector_error <= tol and self.max_sample_error <= tol
+        return self.max_error <= tol and self.max_sample_error <= tol
+
+
+def _nearest_gap(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Distance on S^1 from each angle of ``a`` to the nearest of sorted ``b``."""
+    ext = np.concatenate([b[-1:] - TWO_PI, b, b[:1] + TWO_PI])
+    i = np.searchsorted(ext, a)
+    return np.minimum(np.abs(ext[i] - a), np.abs(a - ext[i - 1]))
 
 
 def compare_functions(f, g, samples: int = 4096) -> FunctionComparison:
     """Compare two functions (pieces, DiameterFunction or PiecewiseSinusoid).
 
-    Pieces are compared on the common refinement of the breakpoints (pieces
-    shorter than ``2 ANGLE_TOL`` skipped), values at ``samples`` evenly spaced
-    angles of S^1 plus every breakpoint's midpoints.
+    On each interval of the common refinement of the breakpoints the
+    difference is one sinusoid ``w . n(phi)``, whose largest magnitude is at an
+    end or where ``n(phi)`` is parallel to ``w``: that gives the exact sup
+    norm. Values at ``samples`` evenly spaced angles of S^1 are compared too.
     """
     f, g = _as_function(f), _as_function(g)
     scale = max(f.scale, g.scale)
     tf, tg = f.transitions, g.transitions
-    same = len(tf) == len(tg) and bool(np.all(np.any(
-        np.abs(np.remainder(tf[:, None] - tg[None, :] + PI, TWO_PI) - PI) <= ANGLE_TOL, axis=1)))
+    same = len(tf) == len(tg) and (len(tf) == 0 or bool(np.all(_nearest_gap(tf, tg) <= ANGLE_TOL)))
     cuts = np.unique(np.concatenate([f.breakpoints, g.breakpoints, [0.0]]))
     ends = np.append(cuts[1:], TWO_PI)
-    long = (ends - cuts) > 2 * ANGLE_TOL
-    mids = 0.5 * (cuts + ends)[long]
-    vec = np.max(np.hypot(*(f.vectors[f.piece_index(mids)] - g.vectors[g.piece_index(mids)]).T), initial=0.0)
-    x = np.concatenate([np.linspace(0, TWO_PI, samples, endpoint=False), mids])
+    mids = 0.5 * (cuts + ends)
+    w = f.vectors[f.piece_index(mids)] - g.vectors[g.piece_index(mids)]
+    # |w . n(phi)| peaks where n(phi) = +-w/|w|, i.e. phi = atan2(w) - pi/2 (mod pi).
+    peak = np.arctan2(w[:, 1], w[:, 0]) - PI / 2
+    off = np.remainder(peak - cuts, PI)
+    inside = off < ends - cuts
+    cand = [np.abs(np.einsum("ij,ij->i", w, _normal(cuts))), np.abs(np.einsum("ij,ij->i", w, _normal(ends))),
+            np.where(inside, np.hypot(w[:, 0], w[:, 1]), 0.0)]
+    sup = float(np.max(cand))
+    x = np.linspace(0, TWO_PI, samples, endpoint=False)
     samp = float(np.max(np.abs(f(x) - g(x))))
-    return FunctionComparison(same, float(vec) / scale, samp / scale, scale)
+    return FunctionComparison(sup / scale, samp / scale, same, scale)

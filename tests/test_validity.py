@@ -90,7 +90,7 @@ def test_constructed_polygon_has_the_input_function(P):
     assert np.max(np.abs(width_bruteforce(Q.vertices, phi) - d(phi))) <= length_tol(P.size)
     cmp = compare_functions(d, diameter_function(Q))
     assert cmp.equal and cmp.same_transitions
-    assert cmp.max_vector_error <= REL_TOL
+    assert cmp.max_error <= REL_TOL
     assert math.isclose(Q.perimeter, P.perimeter, rel_tol=1e-9)  # Cauchy: same d, same perimeter
 
 
@@ -408,3 +408,21 @@ def test_canonical_shapes_round_trip(name):
 def test_malformed_functions_raise_clear_errors(data, err, needle):
     with pytest.raises(err, match=needle):
         parse_function(data)
+
+
+def test_jumps_near_the_length_tolerance_are_still_realised():
+    """A jump of a few length tolerances: its half-edges would vanish in the hull, so it goes on one side."""
+    f = function_from_slope_jumps([0.0, 1.0, 2.0, 2.5], [1.0, 1.0, 4e-9, 0.7])
+    assert f.Z == 8
+    v = validate_diameter_function(f)
+    assert v.valid, v.reasons
+    assert v.polygon.n == 7  # three edge pairs and one single edge
+    assert compare_functions(f, diameter_function(v.polygon)).max_error <= REL_TOL
+
+
+def test_large_polygon_round_trip():
+    rng = np.random.default_rng(7)
+    a = np.sort(rng.uniform(0, 2 * PI, 20000))
+    P = Polygon(np.column_stack([3 * np.cos(a), np.sin(a)]) + [1e3, 0])
+    v = validate_diameter_function(diameter_function(P))
+    assert v.valid and v.comparison.max_error <= REL_TOL
