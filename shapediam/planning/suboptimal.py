@@ -76,7 +76,7 @@ class _Builder:
         self.lookahead = lookahead
         self.thr = graph.threshold
         self.lists = {v.id: ([], []) for v in graph.vertices}
-        self.events = {"grasps": 0, "no_partition": 0, "fallback_atoms": 0, "lookahead": 0, "stuck": 0}
+        self.events = {"grasps": 0, "no_partition": 0, "fallback_atoms": 0, "cuts": 0, "lookahead": 0, "stuck": 0}
         self.rot_margin = math.inf
         self.min_separation = math.inf
         self.stuck_sets: list[tuple[str, ...]] = []
@@ -94,7 +94,7 @@ class _Builder:
             if len(parts) > 1:
                 self.stuck_sets.append(tuple(self.lib.names[p] for p in parts))
             return self._leaf(vs)
-        x, half_width, groups_hint = choice
+        x, half_width, how = choice
         self.events["grasps"] += 1
         self.rot_margin = min(self.rot_margin, half_width)
         newT: dict[int, list[int]] = {}
@@ -106,6 +106,8 @@ class _Builder:
                 self.lists[o][1].append(float(self.lib.diameters[tgt[v]]))
         nv = sorted(newT)
         dnew = self.lib.diameters[nv]
+        if how == "cuts":
+            return self._cut_node(x, nv, dnew, newT, path | {frozenset(vs)})
         lab = group_by_threshold(dnew, self.thr)
         if lab.max() > 0:
             srt = np.sort(dnew)
@@ -118,6 +120,18 @@ class _Builder:
             child = self.resolve(sub, path | {frozenset(vs)})
             branches.extend(self._labels(members, child))
         return GraspNode(float(x), tuple(branches))
+
+    def _cut_node(self, x, nv, dnew, newT, path):
+        labels, children = cut_split(dnew, self.g.eps)
+        nodes = []
+        for ch in children:
+            members = [nv[i] for i in ch]
+            nodes.append(self.resolve({v: newT[v] for v in members}, path) if members else None)
+        # A cell no reading can reach still needs a node: reuse a neighbour's.
+        for i in range(len(nodes)):
+            if nodes[i] is None:
+                nodes[i] = next(n for n in nodes[i:] + nodes[:i][::-1] if n is not None)
+        return GraspNode(float(x), tuple((float(L), n) for L, n in zip(labels, nodes)))
 
     def _leaf(self, vs):
         names = tuple(sorted({self.lib.vertices[v].part for v in vs}, key=self.lib.names.index))
@@ -200,7 +214,7 @@ class _Builder:
             # threshold a chain of diameters can keep T together.
             self.events["no_partition"] += 1
             return None
-        return x, half, None
+        return x, half, "groups"
 
     def _choose_package(self, vs, bps, mids, tab, edge, path):
         cands_edge, cands_all = [], []
@@ -219,7 +233,21 @@ class _Builder:
             if c is not None:
                 self.events["fallback_atoms"] += 1
         if c is not None:
-            return c.x, c.width / 2, None
+            return c.x, c.width / 2, "groups"
+        # No grasp splits the set into groups: try overlapping reading cells
+        # (a non-transitive "confusable" relation, see cut_split).
+        cuts = []
+        for k in range(len(mids)):
+            vals = self.lib.diameters[np.unique(tab[:, k])]
+            cs = cut_split(vals, self.g.eps)
+            if cs is None or max(len(ch) for ch in cs[1]) >= len(vals):
+                continue
+            a, b = _atom_interval(bps, k) if len(bps) else (0.0, PI)
+            cuts.append(angles.Candidate(a, b, -max(len(ch) for ch in cs[1]), k))
+        c = angles.choose(cuts, self.angle)
+        if c is not None:
+            self.events["cuts"] += 1
+            return c.x, c.width / 2, "cuts"
         # No grasp splits the set: look for one that moves it somewhere that can.
         first = self._lookahead(vs, path)
         if first is None:
@@ -243,7 +271,7 @@ class _Builder:
                 if not cand.usable:
                     continue
                 nxt = frozenset(int(t) for t in tab[:, k])
-                f = first if first is not None else (cand.x, cand.width / 2, None)
+                f = first if first is not None else (cand.x, cand.width / 2, "groups")
                 if self._splits(tab[:, k])[0]:
                     return f
                 if nxt in seen:
@@ -251,6 +279,67 @@ class _Builder:
                 seen.add(nxt)
                 queue.append((nxt, f, depth + 1))
         return None
+
+
+def cut_split(values, eps: float):
+    """Branch diameters whose reading cells split hypotheses that chain together.
+
+    When "confusable" (diameters within 2 eps) is not transitive, groups of a
+    partition cannot separate, but overlapping sets can: a reading in the
+    cell ``[c_{i-1}, c_i]`` is consistent with every hypothesis whose interval
+    ``[d - eps, d + eps]`` meets it. Cuts are tried, left to right, at the
+    middle of every gap between consecutive interval ends, kept when some
+    branch diameters ``L_0 < c_1 < L_1 < ...`` with ``(L_{i-1} + L_i) / 2 =
+    c_i`` realise them (so the nearest-branch rule reproduces the cells).
+
+    Returns
+    -------
+    (labels, children) or None; ``children[i]`` indexes ``values``.
+    """
+    values = np.asarray(values, float)
+    ends = np.unique(np.concatenate([values - eps, values + eps]))
+    if len(ends) < 2:
+        return None
+    cuts: list[float] = []
+    for c in (ends[:-1] + ends[1:]) / 2:
+        if _labels_for_cuts(cuts + [float(c)]) is not None:
+            cuts.append(float(c))
+    if not cuts:
+        return None
+    labels = _labels_for_cuts(cuts)
+    bounds = [-math.inf] + cuts + [math.inf]
+    children = [[i for i, d in enumerate(values) if d + eps >= lo and d - eps <= hi]
+                for lo, hi in zip(bounds[:-1], bounds[1:])]
+    return labels, children
+
+
+def _labels_for_cuts(cuts):
+    """Labels ``L_i`` with midpoints exactly at the cuts, or None if impossible.
+
+    ``L_i = s_i L_0 + k_i`` with alternating ``s_i``; each condition
+    ``c_i < L_i < c_{i+1}`` bounds ``L_0``, and any ``L_0`` inside all bounds works.
+    """
+    lo, hi = -math.inf, cuts[0]
+    s, k = 1.0, 0.0
+    for i, c in enumerate(cuts):
+        s, k = -s, 2 * c - k
+        nxt = cuts[i + 1] if i + 1 < len(cuts) else math.inf
+        a, b = (c - k) / s, (nxt - k) / s
+        a, b = min(a, b), max(a, b)
+        lo, hi = max(lo, a), min(hi, b)
+    if not lo < hi:
+        return None
+    # Keep L_0 well inside its bounds so each label is clear of its cuts.
+    if math.isfinite(lo):
+        L0 = (lo + hi) / 2
+    else:  # only one cut: any label below it, at a sensible distance
+        L0 = hi - max(abs(hi), 1.0) * 1e-3
+    labels = [L0]
+    for c in cuts:
+        labels.append(2 * c - labels[-1])
+    if any(not (labels[i] < c < labels[i + 1]) for i, c in enumerate(cuts)):
+        return None
+    return labels
 
 
 def _distance_to(bps, x) -> float:
