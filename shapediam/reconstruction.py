@@ -58,6 +58,8 @@ __all__ = [
     "same_phi_t",
     "pieces_agree",
     "cauchy_integral",
+    "Lemma2Construction",
+    "lemma2_construction",
 ]
 
 PI = math.pi
@@ -430,3 +432,124 @@ def cauchy_integral(d) -> float:
     d = _as_diameter(d)
     s, e = d.transitions, d.ends
     return float(np.sum(2 * d.l * np.cos((s + e) / 2 + d.alpha) * np.sin((e - s) / 2)))
+
+
+# -- the construction in the proof of Lemma 2 (Fig. 3) ------------------------------------
+@dataclass(frozen=True)
+class Lemma2Construction:
+    """Points and lengths of the construction in Lemma 2's proof ([1]_, Fig. 3).
+
+    Attributes
+    ----------
+    points : dict of str -> (2,) float
+        ``A, B`` the support vertices on ``(phi_0, phi_1)`` (``A`` on the
+        upper jaw, ``u = A - B``); ``A', B'`` the other ends of the faces at
+        ``phi_0``; ``C, D`` the ends of the faces ``AC, BD`` at ``phi_1``;
+        ``E, F`` the ends of ``CE, DF`` at ``phi_2``; ``Q`` on ``BD``
+        extended with ``|DQ| = |AC|``; ``S, T`` where the perpendicular
+        through ``Q`` meets the lines at angle ``phi_2`` through ``A, B``;
+        ``R`` the foot of the perpendicular from ``A`` to ``BT``.
+    phi : (3,) float
+        ``phi_0, phi_1, phi_2`` (consecutive transitions, lifted so that
+        they increase).
+    measured : dict
+        Lengths measured between the points: ``ST, TQ, QS`` signed along
+        the normal ``(-sin phi_2, cos phi_2)`` of the lines at ``phi_2``
+        (all positive in the configuration of Fig. 3), ``BQ`` and ``AR``
+        (``AR`` with the sign of ``ST``).
+    predicted : dict
+        The proof's values: ``ST = L cos(alpha + phi_2)``,
+        ``TQ = t(phi_1) sin(phi_2 - phi_1)``, ``QS = d(phi_2)``,
+        ``BQ = t(phi_1)``, ``AR = ST``.
+    """
+
+    points: dict
+    phi: tuple
+    L: float
+    alpha: float
+    t1: float
+    measured: dict
+    predicted: dict
+
+    @property
+    def as_in_figure(self) -> bool:
+        """True when ``ST, TQ, QS`` are all positive, the configuration drawn in Fig. 3."""
+        return all(self.measured[k] > 0 for k in ("ST", "TQ", "QS"))
+
+    def errors(self) -> dict:
+        """``measured - predicted`` for each length."""
+        return {k: self.measured[k] - self.predicted[k] for k in self.measured}
+
+
+def lemma2_construction(polygon, j: int) -> Lemma2Construction:
+    """Build the construction of Lemma 2's proof at transition ``j``.
+
+    The proof of Lemma 2 in [1]_ sets ``phi_0, phi_1, phi_2`` to three
+    consecutive transitions (here ``phi_{j-1}, phi_j, phi_{j+1}``) and shows
+    ``|QS| = |TQ| + |ST|`` with ``|ST| = L cos(alpha + phi_2)`` and
+    ``|TQ| = t(phi_1) sin(phi_2 - phi_1)``: that is the lemma's formula. The
+    support vertices of each piece are found by projecting every vertex at
+    the piece's middle orientation, independently of the rotating calipers.
+
+    Parameters
+    ----------
+    polygon : Polygon or (n, 2) float
+    j : int
+        Index of the middle transition ``phi_1`` in ``diameter_function(P).transitions``.
+    """
+    P = polygon if isinstance(polygon, Polygon) else Polygon(polygon)
+    d = diameter_function(P)
+    Z = d.Z
+    if not 0 <= j < Z:
+        raise InvalidInputError(f"transition index {j} out of range 0..{Z - 1}")
+    # Work relative to a vertex: far from the origin the points would
+    # otherwise carry the rounding of their absolute coordinates.
+    origin = P.vertices[0].copy()
+    V = P.vertices - origin
+
+    def lifted(i):
+        return float(d.transitions[i % Z] + PI * (i // Z))
+
+    def supports(i):
+        """(lo, hi) vertices on the piece (psi_i, psi_{i+1})."""
+        mid = (lifted(i) + lifted(i + 1)) / 2
+        nrm = np.array([-math.sin(mid), math.cos(mid)])
+        proj = V @ nrm
+        return V[int(np.argmin(proj))], V[int(np.argmax(proj))]
+
+    phi0, phi1, phi2 = lifted(j - 1), lifted(j), lifted(j + 1)
+    Bp, Ap = supports(j - 2)
+    B, A = supports(j - 1)
+    D, C = supports(j)
+    F, E = supports(j + 1)
+    e1 = np.array([math.cos(phi1), math.sin(phi1)])
+    e2 = np.array([math.cos(phi2), math.sin(phi2)])
+    t1 = float(d.perimeters[j])
+    Q = D + float(np.hypot(*(C - A))) * e1
+    S = A + float((Q - A) @ e2) * e2
+    T = B + float((Q - B) @ e2) * e2
+    R = B + float((A - B) @ e2) * e2
+    u = A - B
+    L = float(np.hypot(*u))
+    alpha = math.atan2(u[0], u[1])
+
+    def dist(p, q):
+        return float(np.hypot(*(p - q)))
+
+    # Lengths along the common perpendicular n2 of the lines at phi_2 are
+    # signed (positive as drawn in Fig. 3, where S lies beyond T from Q); in
+    # other configurations a sinusoid continued past its piece can go
+    # negative, and the proof's identity QS = TQ + ST holds with signs.
+    n2 = np.array([-math.sin(phi2), math.cos(phi2)])
+    measured = {"ST": float(n2 @ (S - T)), "TQ": float(n2 @ (T - Q)), "QS": float(n2 @ (S - Q)),
+                "BQ": dist(B, Q), "AR": dist(A, R) * float(np.sign(n2 @ (A - B)))}
+    predicted = {
+        "ST": L * math.cos(alpha + phi2),
+        "TQ": t1 * math.sin(phi2 - phi1),
+        "QS": float(d(phi2)),
+        "BQ": t1,
+        "AR": L * math.cos(alpha + phi2),
+    }
+    pts = {"A": A, "B": B, "A'": Ap, "B'": Bp, "C": C, "D": D, "E": E, "F": F, "Q": Q, "S": S, "T": T, "R": R}
+    return Lemma2Construction(points={k: np.array(v, float) + origin for k, v in pts.items()}, phi=(phi0, phi1, phi2),
+                              L=L, alpha=alpha, t1=t1, measured=measured, predicted=predicted)

@@ -265,3 +265,35 @@ def test_cauchy_canonical(name):
 def test_cauchy_of_rebuilt_function_is_sum_of_t(P):
     phi, t = phi_t_from_diameter(diameter_function(P))
     assert cauchy_integral(diameter_from_phi_t(phi, t)) == pytest.approx(t.sum(), rel=1e-11)
+
+
+# -- Lemma 2's proof construction (Fig. 3) -----------------------------------------------
+@given(convex_polygons())
+def test_lemma2_construction_lengths(P):
+    from shapediam.reconstruction import lemma2_construction
+
+    d = diameter_function(P)
+    for j in range(d.Z):
+        c = lemma2_construction(P, j)
+        for k, e in c.errors().items():
+            assert abs(e) <= 1e-9 * P.size, (j, k, c.measured, c.predicted)
+        assert abs(c.measured["QS"] - c.measured["TQ"] - c.measured["ST"]) <= 1e-9 * P.size
+        # The construction's points are where the proof puts them.
+        p = c.points
+        assert np.allclose(np.hypot(*(p["D"] - p["B"])) + np.hypot(*(p["C"] - p["A"])), d.perimeters[j],
+                           rtol=0, atol=1e-9 * P.size)
+
+
+def test_lemma2_construction_kink_at_zero_as_in_figure():
+    from shapediam.reconstruction import lemma2_construction
+
+    deg = np.radians([0, 35, 70, 125, 165, 180, 215, 262, 300, 335])
+    lengths = np.array([0.5, 0.9, 0.8, 1.6, 1.0, 0.5, 1.0, 0.9, 0.8299343032459332, 1.5471960778855074])
+    P = Polygon.from_edge_vectors(lengths[:, None] * np.column_stack([np.cos(deg), np.sin(deg)]))
+    d = diameter_function(P)
+    assert not d.is_minimum[0]
+    c = lemma2_construction(P, 1)
+    assert c.as_in_figure
+    assert c.measured["BQ"] == pytest.approx(0.9 + 1.0)  # |BD| + |AC|
+    with pytest.raises(InvalidInputError):
+        lemma2_construction(P, d.Z)
