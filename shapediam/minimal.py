@@ -402,10 +402,7 @@ def _quiet_stdout():
     The CLI's JSON goes to stdout, so C-level output there must not leak.
     """
     sys.stdout.flush()
-    try:
-        fd = sys.stdout.fileno()
-    except (AttributeError, OSError, ValueError):
-        fd = 1
+    fd = 1  # C code writes to descriptor 1 whatever sys.stdout is
     saved = os.dup(fd)
     try:
         with open(os.devnull, "w") as null:

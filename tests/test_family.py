@@ -191,7 +191,8 @@ def test_paper_case_points_lie_where_the_proof_puts_them():
     assert c.case == "paper" and c.feasible and c.changed and c.repaired
     pts = c.points
     def on_segment(p, a, b):
-        return abs(np.cross(b - a, p - a)) <= 1e-12 and -1e-12 <= np.dot(p - a, b - a) <= np.dot(b - a, b - a) + 1e-12
+        u, v = b - a, p - a
+        return abs(u[0] * v[1] - u[1] * v[0]) <= 1e-12 and -1e-12 <= np.dot(p - a, b - a) <= np.dot(b - a, b - a) + 1e-12
 
     assert on_segment(pts["F'"], pts["C"], pts["B"]) and on_segment(pts["E'"], pts["A"], pts["B*"])
     # F' on CB, E' on AB*, CG' equal and parallel to B*E', AH' to BF'

@@ -1,0 +1,61 @@
+"""``shapediam family`` (spec.md)."""
+
+import json
+
+import pytest
+
+from shapediam import Polygon, diameter_function
+from shapediam.cli import main
+from shapediam.family import distinct_polygons, is_family_member
+from tests import shapes
+
+
+def run(args, capsys):
+    code = main(args)
+    out = capsys.readouterr()
+    return code, out.out, out.err
+
+
+@pytest.fixture
+def parts_file(tmp_path):
+    f = tmp_path / "parts.json"
+    f.write_text(json.dumps({"parts": [{"name": "tri", "vertices": shapes.EQUILATERAL},
+                                       {"name": "quad", "vertices": shapes.QUADRILATERAL}]}))
+    return f
+
+
+def test_family_prints_a_parts_file_of_k_members_each(parts_file, capsys):
+    code, out, err = run(["family", str(parts_file), "--count", "3", "--seed", "5"], capsys)
+    assert code == 0 and err == ""
+    data = json.loads(out)
+    names = [p["name"] for p in data["parts"]]
+    assert names == ["tri-1", "tri-2", "tri-3", "quad-1", "quad-2", "quad-3"]
+    for src, group in (("EQUILATERAL", data["parts"][:3]), ("QUADRILATERAL", data["parts"][3:])):
+        d = diameter_function(Polygon(getattr(shapes, src)))
+        polys = [Polygon(p["vertices"]) for p in group]
+        assert distinct_polygons(polys)
+        assert all(is_family_member(q, d) for q in polys)
+
+
+def test_seed_makes_output_reproducible(parts_file, capsys, tmp_path):
+    a = run(["family", str(parts_file), "--count", "2", "--seed", "1"], capsys)[1]
+    b = run(["family", str(parts_file), "--count", "2", "--seed", "1"], capsys)[1]
+    c = run(["family", str(parts_file), "--count", "2", "--seed", "2"], capsys)[1]
+    assert a == b and a != c
+    out = tmp_path / "fam.json"
+    assert run(["family", str(parts_file), "--count", "2", "-o", str(out)], capsys)[0] == 0
+    assert len(json.loads(out.read_text())["parts"]) == 4
+
+
+def test_parallelogram_exits_2_saying_so(tmp_path, capsys):
+    f = tmp_path / "pg.json"
+    f.write_text(json.dumps({"parts": [{"name": "pg", "vertices": shapes.PARALLELOGRAM}]}))
+    code, out, err = run(["family", str(f), "--count", "2"], capsys)
+    assert code == 2 and out == "" and len(err.strip().splitlines()) == 1
+    assert "parallelogram" in err and "'pg'" in err
+
+
+@pytest.mark.parametrize("opts", [["--count", "0"], ["--count", "x"], [], ["--count", "2", "--seed", "-1"]])
+def test_bad_options_exit_2(parts_file, capsys, opts):
+    code, out, err = run(["family", str(parts_file)] + opts, capsys)
+    assert code == 2 and out == "" and len(err.strip().splitlines()) == 1

@@ -1,0 +1,104 @@
+"""``shapediam minimal`` and ``minimal --segments`` (spec.md)."""
+
+import json
+import math
+import subprocess
+import sys
+
+import pytest
+
+from shapediam import Polygon, diameter_function
+from shapediam.cli import main
+from shapediam.minimal import are_congruent, is_minimal_polygon, theorem4_pair
+from shapediam.segments import Arrangement, Segments, is_convex_arrangement
+
+
+def run(args, capsys):
+    code = main(args)
+    out = capsys.readouterr()
+    return code, out.out, out.err
+
+
+@pytest.fixture
+def parts_file(tmp_path):
+    P, _ = theorem4_pair()
+    f = tmp_path / "parts.json"
+    f.write_text(json.dumps({"parts": [{"name": "hex", "vertices": P.to_list()},
+                                       {"name": "trap", "vertices": [[0, 0], [4, 0], [3, 1.5], [1, 1.5]]}]}))
+    return f
+
+
+@pytest.mark.parametrize("method", ["brute", "mitm", "milp"])
+def test_minimal_parts_all(parts_file, capsys, method):
+    code, out, err = run(["minimal", str(parts_file), "--all", "--method", method], capsys)
+    assert code == 0 and err == ""
+    recs = json.loads(out)
+    assert [r["name"] for r in recs] == ["hex", "trap"]
+    hexr, trap = recs
+    assert hexr["exists"] and len(hexr["polygons"]) == 4
+    d = diameter_function(theorem4_pair()[0])
+    polys = [Polygon(v) for v in hexr["polygons"]]
+    assert all(is_minimal_polygon(q, d) for q in polys)
+    # a polygon and its point reflection both listed
+    assert sum(are_congruent(polys[0], q) for q in polys) == 2
+    assert trap["exists"] is False and trap["polygons"] == []
+
+
+def test_minimal_one(parts_file, capsys):
+    code, out, _ = run(["minimal", str(parts_file)], capsys)
+    assert code == 0 and len(json.loads(out)[0]["polygons"]) == 1
+
+
+def test_segments_vectors_exact_integers(tmp_path, capsys):
+    f = tmp_path / "s.json"
+    f.write_text(json.dumps({"vectors": [[3, 0], [1, 0], [2, 0], [2, 0], [0, 1], [0, 1]]}))
+    code, out, _ = run(["minimal", "--segments", str(f)], capsys)
+    rec = json.loads(out)
+    assert code == 0 and rec["exists"] and rec["exact"]
+    assert all(isinstance(c, int) for v in rec["vertices"] for c in v)
+    seg = Segments([[3, 0], [1, 0], [2, 0], [2, 0], [0, 1], [0, 1]])
+    arr = Arrangement(tuple(rec["order"]), tuple(rec["signs"]), tuple(tuple(v) for v in rec["vertices"]))
+    assert is_convex_arrangement(seg, arr)
+
+
+def test_segments_length_angle_and_no_answer(tmp_path, capsys):
+    f = tmp_path / "s.json"
+    f.write_text(json.dumps({"segments": [[1, 0], [1, 2.0943951023931953], [1, 4.1887902047863905]]}))
+    code, out, _ = run(["minimal", "--segments", str(f), "--method", "brute"], capsys)
+    rec = json.loads(out)
+    assert code == 0 and rec["exists"] and len(rec["vertices"]) == 3 and rec["exact"] is False
+    f.write_text(json.dumps({"segments": [[1, 0], [2, 1.0], [1, 2.0]]}))
+    code, out, _ = run(["minimal", "--segments", str(f), "--method", "milp"], capsys)
+    rec = json.loads(out)
+    assert code == 0 and rec["exists"] is False and rec["vertices"] is None
+
+
+@pytest.mark.parametrize("content, needle", [
+    ('{"vectors": []}', "non-empty"),
+    ('{"vectors": [[1, 0], [0, 0]]}', "zero length"),
+    ('{"segments": [[-1, 0]]}', "positive"),
+    ('{"segments": [[1, 0]], "vectors": [[1, 0]]}', "exactly one"),
+    ('{"vectors": [[1, "a"]]}', "pair of numbers"),
+    ('[1, 2', "not valid JSON"),
+])
+def test_bad_segments_files_exit_2(tmp_path, capsys, content, needle):
+    f = tmp_path / "bad.json"
+    f.write_text(content)
+    code, out, err = run(["minimal", "--segments", str(f)], capsys)
+    assert code == 2 and out == "" and len(err.strip().splitlines()) == 1 and needle in err
+
+
+def test_neither_or_both_inputs_exit_2(parts_file, tmp_path, capsys):
+    assert run(["minimal"], capsys)[0] == 2
+    f = tmp_path / "s.json"
+    f.write_text('{"vectors": [[1, 0]]}')
+    code, _, err = run(["minimal", str(parts_file), "--segments", str(f)], capsys)
+    assert code == 2 and "exactly one" in err
+    assert run(["minimal", str(parts_file), "--method", "sat"], capsys)[0] == 2
+
+
+def test_milp_banner_never_reaches_stdout(parts_file):
+    r = subprocess.run([sys.executable, "-m", "shapediam", "minimal", str(parts_file), "--method", "milp"],
+                       capture_output=True, text=True)
+    assert r.returncode == 0
+    json.loads(r.stdout)  # pure JSON
