@@ -420,6 +420,10 @@ class StableDiameterGraph:
         self.eps = float(eps)
         self.factor = float(factor)
         self.threshold = self.factor * self.eps
+        # Diameters within the length tolerance of the threshold count as
+        # within it: a difference of "exactly 2 eps" must not separate two
+        # diameters that a reading at the midpoint cannot tell apart.
+        self.join_threshold = self.threshold + length_tol(self.library.scale)
         self._R: dict[tuple[int, int], IntervalSet] = {}
         g = nx.Graph()
         for v in self.vertices:
@@ -429,7 +433,7 @@ class StableDiameterGraph:
         # Sorted sweep: each vertex meets only the ones within the threshold.
         for a in range(len(order)):
             b = a + 1
-            while b < len(order) and d[order[b]] - d[order[a]] <= self.threshold:
+            while b < len(order) and d[order[b]] - d[order[a]] <= self.join_threshold:
                 g.add_edge(int(order[a]), int(order[b]))
                 b += 1
         self.graph = g
@@ -473,7 +477,7 @@ class StableDiameterGraph:
         key = (u, v) if u < v else (v, u)
         r = self._R.get(key)
         if r is None:
-            r = self.library.resolving_set(key[0], key[1], self.threshold)
+            r = self.library.resolving_set(key[0], key[1], self.join_threshold)
             self._R[key] = r
         return r
 
@@ -510,7 +514,7 @@ class StableDiameterGraph:
         """Blocks of ``vs`` by the diameters after grasp ``x`` (threshold groups)."""
         vs = list(vs)
         tgt = self.library.migrate_table(vs, [x])[:, 0]
-        lab = group_by_threshold(self.library.diameters[tgt], self.threshold)
+        lab = group_by_threshold(self.library.diameters[tgt], self.join_threshold)
         blocks: dict[int, list[int]] = {}
         for v, l in zip(vs, lab):
             blocks.setdefault(int(l), []).append(v)
@@ -581,7 +585,7 @@ class GoodPartitionTable:
         diam = lib.diameters[tab]
         rows: dict[tuple, dict] = {}
         for k in range(len(mids)):
-            lab = group_by_threshold(diam[:, k], self.graph.threshold)
+            lab = group_by_threshold(diam[:, k], self.graph.join_threshold)
             if lab.max() == 0:
                 continue
             key = _canonical(lab)

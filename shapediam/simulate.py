@@ -64,12 +64,21 @@ def squeeze(points, phi: float, step: float = 1e-3, chunk: int = 64) -> float:
     w0 = float(_width(pts, phi)[0])
     wp, wm = _width(pts, [phi + probe, phi - probe])
     tiny = REL_TOL * scale * 1e-3
-    if wp < w0 - tiny:
+    if wp < w0 - tiny and not (wm < w0 - tiny and wm < wp):
         direction = 1.0
     elif wm < w0 - tiny:
         direction = -1.0
     else:
-        return float(np.remainder(_golden(pts, phi - probe, phi + probe), PI))
+        # Flat to first order: a minimum's corner is not flat, a crest is
+        # (d falls quadratically there), so look one walking step away; on a
+        # crest the part turns towards larger angles (left-closed steps).
+        wp2, wm2 = _width(pts, [phi + step, phi - step])
+        if wp2 < w0 - tiny:
+            direction = 1.0
+        elif wm2 < w0 - tiny:
+            direction = -1.0
+        else:
+            return float(np.remainder(_golden(pts, phi - probe, phi + probe), PI))
     # Walk downhill until the distance stops falling.
     prev, cur = phi, phi
     wcur = w0

@@ -9,11 +9,12 @@ region (a closed Voronoi cell on the line of readings; ties are counted for
 both sides) meets that interval is followed. Nothing is sampled: a plan
 reported correct is correct for every reading and every initial orientation.
 
-The largest gripper-rotation error a plan survives is the smallest distance,
-over every grasp reached after the first, from ``phi + x`` to a step boundary
-of the part's transfer function: a rotation error below it leaves every
-squeeze outcome unchanged (the squeeze then resets the orientation to a fixed
-point, so errors do not accumulate).
+Gripper-rotation error: with ``rotation_error = r`` every grasp after the
+first may land in any step the window ``phi + x +- r`` meets, and all are
+followed (the squeeze resets the orientation to a fixed point, so errors do
+not accumulate). :func:`rotation_tolerance` bisects for the largest r a plan
+survives; ``rotation_margin`` is the cheaper guarantee "no squeeze changes at
+all" (distance to the nearest step boundary).
 """
 
 from __future__ import annotations
@@ -27,7 +28,7 @@ from .errors import InvalidInputError
 from .graph import PartLibrary
 from .plan import GraspNode, Leaf, Plan
 
-__all__ = ["VerificationReport", "Failure", "verify_plan", "reading_branches", "noise_tolerance"]
+__all__ = ["VerificationReport", "Failure", "verify_plan", "reading_branches", "noise_tolerance", "rotation_tolerance"]
 
 PI = math.pi
 
@@ -68,7 +69,13 @@ class VerificationReport:
         Mean over parts of the noise-free path length, each part's initial
         steps weighted by their width (a uniformly random initial orientation).
     rotation_margin : float or None
-        Largest gripper-rotation error survived (None: no grasp after the first).
+        Smallest distance from a planned grasp to a step boundary: rotation
+        errors below it change no squeeze at all (None: no grasp after the first).
+    rotation_tolerance : float or None
+        Largest gripper-rotation error the plan survives (errors may change a
+        squeeze's outcome without harm), with ``tolerances=True``.
+    noise_tolerance : float or None
+        Largest sensor error bound the plan survives, with ``tolerances=True``.
     shared_leaves : list of tuple of str
         Reachable leaves naming several parts.
     """
@@ -82,10 +89,13 @@ class VerificationReport:
     shared_leaves: list = field(default_factory=list)
     n_paths: int = 0
     eps: float = 0.0
+    rotation_tolerance: float | None = None
+    noise_tolerance: float | None = None
 
     def to_json(self) -> dict:
         return {"correct": self.correct, "max_grasps": self.max_grasps, "mean_grasps": self.mean_grasps,
-                "rotation_margin": self.rotation_margin, "eps": self.eps, "paths": self.n_paths,
+                "rotation_margin": self.rotation_margin, "rotation_tolerance": self.rotation_tolerance,
+                "noise_tolerance": self.noise_tolerance, "eps": self.eps, "paths": self.n_paths,
                 "shared_leaves": [list(s) for s in self.shared_leaves],
                 "n_failures": self.n_failures, "failures": [f.to_json() for f in self.failures]}
 
@@ -114,7 +124,8 @@ def reading_branches(node: GraspNode, diameter: float, eps: float) -> list[int]:
 
 
 def verify_plan(parts, plan: Plan, eps: float | None = None, max_failures: int = 50,
-                check_shared: bool = True) -> VerificationReport:
+                check_shared: bool = True, rotation_error: float = 0.0,
+                tolerances: bool = False) -> VerificationReport:
     """Check a plan for every part, initial orientation and reading.
 
     Parameters
@@ -126,6 +137,14 @@ def verify_plan(parts, plan: Plan, eps: float | None = None, max_failures: int =
         Sensor error bound; default the plan's own ``eps``.
     max_failures : int
         How many failures to keep in the report (all are counted).
+    rotation_error : float
+        Each grasp after the first may turn the gripper by up to this much
+        more or less than planned: every step the window ``phi + x +- error``
+        meets is followed.
+    tolerances : bool
+        Also find, by bisection, the largest rotation error and the largest
+        sensor error the plan survives (``rotation_tolerance``,
+        ``noise_tolerance`` in the report).
     check_shared : bool
         Also fail a leaf naming parts that are not sigma-equivalent under the
         reading model (some pair of their stable orientations with an empty
@@ -177,7 +196,8 @@ def verify_plan(parts, plan: Plan, eps: float | None = None, max_failures: int =
             b1 = tf.step_ends[s]
             t = float(np.remainder(theta - b0, PI))
             margin[0] = min(margin[0], t, float(b1 - b0) - t)
-            walk_after(node, s, trace, interval, depth + 1)
+            for s2 in _steps_in_window(tf, theta, rotation_error):
+                walk_after(node, s2, trace, interval, depth + 1)
 
         def walk_after(node, s, trace, interval, depth):
             z, D = float(tf.fixed_points[s]), float(tf.step_diameters[s])
@@ -204,7 +224,58 @@ def verify_plan(parts, plan: Plan, eps: float | None = None, max_failures: int =
     rep.shared_leaves = sorted(shared)
     if check_shared and shared:
         _check_shared(lib, index, shared, eps, rep, fail_cls=Failure, max_failures=max_failures)
+    if tolerances and rep.correct:
+        rep.rotation_tolerance = rotation_tolerance(lib, plan, eps=eps)
+        rep.noise_tolerance = noise_tolerance(lib, plan)
     return rep
+
+
+def _steps_in_window(tf, theta: float, r: float) -> list[int]:
+    """Steps of Gamma that ``[theta - r, theta + r]`` meets (r < pi)."""
+    s = int(tf.step_index(theta))
+    if r <= 0:
+        return [s]
+    out = {s}
+    m = tf.n_steps
+    # Walk right until a step starts beyond theta + r, then left likewise.
+    off = float(np.remainder(theta - tf.boundaries[s], PI))  # distance from the step start
+    k, reach = s, float(tf.step_ends[s] - tf.boundaries[s]) - off
+    while reach <= r and len(out) < m:
+        k = (k + 1) % m
+        out.add(k)
+        reach += float(tf.step_ends[k] - tf.boundaries[k])
+    k, reach = s, off
+    while reach < r and len(out) < m:
+        k = (k - 1) % m
+        out.add(k)
+        reach += float(tf.step_ends[k] - tf.boundaries[k])
+    return sorted(out)
+
+
+def rotation_tolerance(parts, plan: Plan, eps: float | None = None, rel: float = 1e-6) -> float:
+    """Largest gripper-rotation error (radians) under which the plan stays correct.
+
+    Monotone in the error (a wider window only adds steps), so bisection on
+    :func:`verify_plan` with ``rotation_error`` finds it to ``rel`` radians;
+    ``pi / 2`` when any error is survived.
+    """
+    lib = parts if isinstance(parts, PartLibrary) else PartLibrary(parts)
+
+    def ok(r):
+        return verify_plan(lib, plan, eps=eps, max_failures=0, check_shared=False, rotation_error=r).correct
+
+    if not ok(0.0):
+        return 0.0
+    lo, hi = 0.0, PI / 2
+    if ok(hi):
+        return hi
+    while hi - lo > rel:
+        mid = (lo + hi) / 2
+        if ok(mid):
+            lo = mid
+        else:
+            hi = mid
+    return lo
 
 
 def _noise_free_length(root: GraspNode, s: int, tf) -> int:

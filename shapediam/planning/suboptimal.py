@@ -74,7 +74,7 @@ class _Builder:
         self.paper = variant == "paper"
         self.angle = angle
         self.lookahead = lookahead
-        self.thr = graph.threshold
+        self.thr = graph.join_threshold
         self.lists = {v.id: ([], []) for v in graph.vertices}
         self.events = {"grasps": 0, "no_partition": 0, "fallback_atoms": 0, "cuts": 0, "lookahead": 0, "stuck": 0}
         self.rot_margin = math.inf

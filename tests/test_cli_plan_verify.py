@@ -1,0 +1,75 @@
+"""``shapediam plan`` and ``shapediam verify`` (spec.md's command table)."""
+
+import json
+import math
+import subprocess
+import sys
+
+import pytest
+
+from shapediam import Polygon
+from shapediam.cli import main
+from shapediam.io import parts_to_json
+from tests import shapes
+
+
+@pytest.fixture
+def parts_file(tmp_path):
+    tri = Polygon(shapes.EQUILATERAL).scaled(1 / math.sqrt(3))
+    sq = Polygon(shapes.UNIT_SQUARE).scaled(1.5)
+    p = tmp_path / "parts.json"
+    p.write_text(json.dumps(parts_to_json([("triangle", tri), ("house", Polygon(shapes.HOUSE)), ("square", sq)])))
+    return p
+
+
+def run(*args):
+    return subprocess.run([sys.executable, "-m", "shapediam", *map(str, args)], capture_output=True, text=True)
+
+
+def test_plan_then_verify_round_trip(parts_file, tmp_path):
+    out = tmp_path / "plan.json"
+    r = run("plan", parts_file, "--eps", "1e-3", "-o", out)
+    assert r.returncode == 0, r.stderr
+    plan = json.loads(out.read_text())
+    assert plan["planner"] == "suboptimal" and plan["length"] == 2 and "sigma_equivalent" in plan
+    assert plan["parts"] == ["triangle", "house", "square"]
+    v = run("verify", parts_file, out)
+    assert v.returncode == 0, v.stderr
+    rep = json.loads(v.stdout)
+    assert rep["correct"] and rep["max_grasps"] == 2 and rep["failures"] == []
+
+
+def test_paper_variant_and_rotation_angle_options(parts_file, tmp_path, capsys):
+    assert main(["plan", str(parts_file), "--eps", "1e-3", "--variant", "paper", "--angle", "rotation"]) == 0
+    plan = json.loads(capsys.readouterr().out)
+    assert plan["planner"] == "suboptimal-paper" and plan["angle"] == "rotation"
+
+
+def test_verify_exits_1_on_a_wrong_plan(parts_file, tmp_path):
+    out = tmp_path / "plan.json"
+    assert run("plan", parts_file, "--eps", "1e-3", "-o", out).returncode == 0
+    plan = json.loads(out.read_text())
+    # Swap the two leaves of the first branch: the plan is now wrong.
+    br = plan["root"]["branches"][0]["node"]["branches"]
+    br[0]["node"], br[1]["node"] = br[1]["node"], br[0]["node"]
+    out.write_text(json.dumps(plan))
+    v = run("verify", parts_file, out)
+    assert v.returncode == 1
+    rep = json.loads(v.stdout)
+    assert not rep["correct"] and rep["failures"][0]["readings"]
+
+
+@pytest.mark.parametrize("args", [["--eps", "0"], ["--eps", "nan"], ["--eps", "1e-3", "--planner", "nope"]])
+def test_plan_bad_options_exit_2_with_one_line(parts_file, args):
+    r = run("plan", parts_file, *args)
+    assert r.returncode == 2 and r.stderr.count("\n") == 1 and "Traceback" not in r.stderr
+
+
+def test_verify_malformed_plan_exits_2(parts_file, tmp_path):
+    bad = tmp_path / "bad.json"
+    bad.write_text(json.dumps({"eps": 1e-3, "parts": ["triangle"], "root": {"grasp": 0.0}}))
+    r = run("verify", parts_file, bad)
+    assert r.returncode == 2 and "branches" in r.stderr and r.stderr.count("\n") == 1
+    bad.write_text("{not json")
+    r = run("verify", parts_file, bad)
+    assert r.returncode == 2 and "Traceback" not in r.stderr
