@@ -414,3 +414,64 @@ def displacement_polytope(probes: ProbeSet, eps: float, method: str = "dual") ->
 def quality_ratio(probes: ProbeSet, eps: float = 1.0) -> float:
     """``Q`` of eq. 11 of [1]_, independent of ``eps`` (Section 5, last paragraph)."""
     return displacement_polytope(probes, eps).quality_ratio
+
+
+@dataclass(frozen=True)
+class TranslationalPolygon:
+    """``S`` restricted to translations (``o_theta = 0``), the setting of Fig. 6 of [1]_.
+
+    Attributes
+    ----------
+    vertices : (v, 2) float or None
+        Counter-clockwise vertices (``None`` when unbounded).
+    gamma : float
+        Farthest vertex norm (``inf`` when unbounded).
+    area : float
+    """
+
+    vertices: np.ndarray | None
+    gamma: float
+    area: float
+
+
+def translational_polygon(probes: ProbeSet, eps: float) -> TranslationalPolygon:
+    """``{(o_x, o_y) : |n_k . (o_x, o_y)| <= 2 eps}``: the displacement polygon without rotation."""
+    b = 2 * require_eps(eps)
+    n = probes.normals
+    if len(n) == 0 or np.linalg.matrix_rank(n, tol=REL_TOL) < 2:
+        return TranslationalPolygon(None, math.inf, math.inf)
+    from scipy.spatial import ConvexHull, HalfspaceIntersection
+
+    hs = np.vstack([np.column_stack([n, -b * np.ones(len(n))]), np.column_stack([-n, -b * np.ones(len(n))])])
+    v = HalfspaceIntersection(hs, np.zeros(2)).intersections
+    hull = ConvexHull(v)
+    v = v[hull.vertices]
+    return TranslationalPolygon(_readonly(v), float(np.max(np.linalg.norm(v, axis=1))), float(hull.volume))
+
+
+__all__ += ["TranslationalPolygon", "translational_polygon"]
+
+
+def edge_displacement_region(positions, eps: float, weight: float) -> np.ndarray | None:
+    """Displacements of one edge left by probes at ``positions`` along it (Fig. 4 of [1]_).
+
+    The edge moves by ``delta`` along its normal and turns by ``theta`` about
+    its midpoint; a probe at arc position ``s`` (from the midpoint) reads
+    ``delta + s theta``. Returns the vertices ``(v, 2)`` of
+    ``{(delta, weight * theta) : |delta + s theta| <= 2 eps}`` in
+    counter-clockwise order, or ``None`` when it is unbounded (all probes at one
+    position).
+    """
+    s = np.asarray(positions, float).reshape(-1)
+    b = 2 * require_eps(eps)
+    rows = np.column_stack([np.ones(len(s)), s / weight])
+    if np.ptp(s) <= REL_TOL * weight:
+        return None
+    from scipy.spatial import ConvexHull, HalfspaceIntersection
+
+    hs = np.vstack([np.column_stack([rows, -b * np.ones(len(s))]), np.column_stack([-rows, -b * np.ones(len(s))])])
+    v = HalfspaceIntersection(hs, np.zeros(2)).intersections
+    return _readonly(v[ConvexHull(v).vertices])
+
+
+__all__ += ["edge_displacement_region"]

@@ -188,7 +188,10 @@ def resisted_wrench(wrenches, direction) -> float:
     f = cp.Variable(len(w), nonneg=True)
     t = cp.Variable()
     prob = cp.Problem(cp.Maximize(t), [w.T @ f == t * d, cp.sum(f) <= 1])
-    prob.solve(solver=cp.HIGHS)
+    from .selection import _quiet_stdout
+
+    with _quiet_stdout():
+        prob.solve(solver=cp.HIGHS)
     if prob.status not in ("optimal", "optimal_inaccurate"):
         raise SolverError(f"finger-force LP ended with status {prob.status}")
     return float(t.value)

@@ -1,0 +1,78 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+
+# %% [markdown]
+# # Canny & Paulos, Fig. 2: the initial probe placement
+#
+# Two probes per edge, each as near an endpoint as the sigma-strip allows
+# (Section 4.2). The band drawn around each probe's path is the strip of
+# half-width `w`; with the 2-norm pose metric of 4.1 a pose error sigma can
+# move a point of the part by `sqrt(2) sigma`, so `w = sqrt(2) sigma` (the
+# paper's strip of half-width sigma is drawn dashed). One edge is too short to
+# hold a probe and is reported (red). Right: probes approaching at 30 degrees
+# to the inward normal need `w / cos(beta)` of clearance (4.3).
+
+# %%
+import math
+
+import numpy as np
+
+from shapediam import Polygon
+from shapediam.plotting import figure, save_figure, save_json
+from shapediam.probing import displacement_polytope, initial_probes
+from shapediam.probing.placement import strip_clearance
+
+part = Polygon([[0, 0], [4, 0], [5, 1.5], [5.1, 1.72], [3.5, 3.2], [1, 3], [-0.5, 1.5]])
+sigma = 0.1
+placements = {"normal approach": initial_probes(part, sigma), "30 degree approach": initial_probes(part, sigma, approach=math.radians(30))}
+for k, pl in placements.items():
+    print(k, len(pl.probes), "probes; short edges:", [s.to_dict() for s in pl.short_edges])
+
+
+# %%
+def draw(ax, pl, title):
+    v = np.vstack([part.vertices, part.vertices[:1]])
+    ax.fill(v[:, 0], v[:, 1], color="0.9", ec="k", lw=1)
+    for s in pl.short_edges:
+        a, b = part.vertices[s.index], part.vertices[(s.index + 1) % part.n]
+        ax.plot([a[0], b[0]], [a[1], b[1]], color="C1", lw=3, label="too short for a probe")
+    pr = pl.probes
+    w = pl.halfwidth
+    for p, l in zip(pr.points, pr.directions):
+        lp = np.array([-l[1], l[0]])
+        start = p - 0.9 * l
+        band = np.array([start + w * lp, p + w * lp, p - w * lp, start - w * lp])
+        ax.fill(band[:, 0], band[:, 1], color="C0", alpha=0.18, lw=0)
+        for sgn in (1, -1):
+            q = np.array([start + sgn * sigma * lp, p + sgn * sigma * lp])
+            ax.plot(q[:, 0], q[:, 1], color="C0", lw=0.6, ls="--")
+        ax.annotate("", xy=p, xytext=start, arrowprops=dict(arrowstyle="->", color="C0", lw=1))
+    ax.plot(pr.points[:, 0], pr.points[:, 1], "o", color="C0", ms=3, label=f"{len(pr)} probes")
+    S = displacement_polytope(pr, 1.0)
+    ax.set_title(f"{title}: Q = Gamma/2eps = {S.quality_ratio:.3g}")
+    ax.set_aspect("equal")
+    ax.legend(loc="upper left", fontsize=7)
+
+
+fig, axes = figure(1, 2, figsize=(11, 4.6))
+for ax, (k, pl) in zip(axes, placements.items()):
+    draw(ax, pl, k)
+save_figure(fig, "cp_fig02_initial_placement")
+
+# %%
+save_json({k: {"probes": len(pl.probes), "halfwidth": pl.halfwidth,
+               "min_clearance": float(strip_clearance(pl.probes).min()),
+               "short_edges": [s.to_dict() for s in pl.short_edges],
+               "quality_ratio": displacement_polytope(pl.probes, 1.0).quality_ratio}
+           for k, pl in placements.items()}, "cp_fig02_initial_placement")

@@ -1,0 +1,67 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+
+# %% [markdown]
+# # Canny & Paulos, Fig. 3: a scanning array, beams chosen all or none
+#
+# A fixed row of parallel beams; as the part passes, each beam is broken at
+# the front edge and restored at the back edge, two readings on one beam line
+# (Section 7: the points of one beam are labelled so that the hitting set takes
+# all or none of them). Candidate beams whose sigma-strip crosses a vertex are
+# dropped. The chosen beams (Bronnimann-Goodrich with pairing by beam, checked
+# against the exact MILP) keep the quality within 10% of all beams.
+
+# %%
+import numpy as np
+
+from shapediam import Polygon
+from shapediam.plotting import fast_mode, figure, save_figure, save_json
+from shapediam.probing import CoverProblem, bronnimann_goodrich, displacement_polytope, exact_milp, scanning_array
+from shapediam.probing.selection import greedy_deepest_cut
+
+part = Polygon([[0, 0], [4, 0], [5, 1.5], [3.5, 3.2], [1, 3], [-0.5, 1.5]]).rotated(0.2)
+sigma, eps, direction = 0.01, 1e-3, 0.0
+n_beams = 12 if fast_mode() else 24
+probes, dropped = scanning_array(part, sigma, direction, n_beams)
+S = displacement_polytope(probes, eps)
+prob = CoverProblem(probes, eps, 1.1 * S.gamma)
+bg = bronnimann_goodrich(prob, seed=0)
+gr = greedy_deepest_cut(prob)
+milp, _ = exact_milp(prob, time_limit=30)
+print("beams kept", len(np.unique(probes.groups)), "dropped", len(dropped))
+for s in (bg, gr, milp):
+    print(s.method, "beams", s.count, "readings", len(s.indices), "Gamma ratio", s.gamma / S.gamma, s.optimal)
+
+# %%
+fig, ax = figure(figsize=(7, 4.6))
+v = np.vstack([part.vertices, part.vertices[:1]])
+ax.fill(v[:, 0], v[:, 1], color="0.9", ec="k")
+lo, hi = part.vertices[:, 0].min() - 0.8, part.vertices[:, 0].max() + 0.8
+for g in np.unique(probes.groups):
+    m = probes.groups == g
+    y = probes.points[m][0, 1]
+    on = g in set(bg.groups.tolist())
+    ax.plot([lo, hi], [y, y], color="C0" if on else "0.6", lw=1.6 if on else 0.6, ls="-" if on else "--")
+    ax.plot(probes.points[m][:, 0], probes.points[m][:, 1], "o", color="C0" if on else "0.6", ms=4 if on else 2)
+for d in dropped:
+    ax.plot([lo, hi], [d["offset"], d["offset"]], color="C1", lw=0.6, ls=":")
+ax.set_aspect("equal")
+ax.set_title(f"{bg.count} of {len(np.unique(probes.groups))} beams (BG; MILP optimum {milp.count}), "
+             f"Gamma ratio {bg.gamma / S.gamma:.3f}; dotted: dropped")
+ax.set_xlabel("part moves along x past the beams")
+save_figure(fig, "cp_fig03_scanning_array")
+save_json({"beams": int(len(np.unique(probes.groups))), "dropped": len(dropped),
+           "bg_beams": bg.count, "greedy_beams": gr.count, "milp_beams": milp.count, "milp_optimal": milp.optimal,
+           "bg_gamma_ratio": bg.gamma / S.gamma, "all_or_none": bool(len(bg.indices) == 2 * bg.count)},
+          "cp_fig03_scanning_array")

@@ -1,0 +1,170 @@
+"""Benchmark of probe selection (Canny & Paulos, Section 7 and Theorem 2).
+
+Random convex polygons (Valtr's uniform construction) of 8 ... 10,000 edges,
+two probes per edge (Section 4.2), target quality ``(1 + slack) Gamma(S)``
+of the full initial set. For each selection method: wall time (log-log
+slope against n; the paper claims O(n log^2 n)), probe count as a ratio to
+the exact optimum (MILP with constraint generation, where it finishes) and
+otherwise to the LP lower bound, and quality ratio to the full initial set.
+Every chosen set's quality is the exact Gamma recomputed from scratch.
+
+Targets (issue 6): within 2x of the optimal count on every instance where the
+optimum is known; 10,000 edges (placement + Gamma of the initial set +
+Bronnimann-Goodrich) in under 10 s.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+
+from paper_repro.benchlib import best_time, loglog_slope, write_results
+from shapediam import Polygon
+from shapediam.probing.displacement import displacement_polytope
+from shapediam.probing.placement import initial_probes
+from shapediam.probing.selection import (
+    CoverProblem,
+    bronnimann_goodrich,
+    exact_milp,
+    greedy_deepest_cut,
+    lp_lower_bound,
+)
+
+MILP_MAX_EDGES = 128
+MILP_TIME = 60.0
+
+
+def valtr_polygon(n: int, seed) -> Polygon:
+    """A uniformly random convex polygon with ``n`` vertices (Valtr 1995), unit-ish size."""
+    rng = np.random.default_rng(seed)
+
+    def chain(m):
+        x = np.sort(rng.random(m))
+        a, b = [x[0]], [x[0]]
+        for v in x[1:-1]:
+            (a if rng.random() < 0.5 else b).append(v)
+        a.append(x[-1]), b.append(x[-1])
+        return np.r_[np.diff(a), -np.diff(b)]
+
+    dx, dy = chain(n), chain(n)
+    rng.shuffle(dy)
+    v = np.column_stack([dx, dy])
+    v = v[np.argsort(np.arctan2(v[:, 1], v[:, 0]))]
+    return Polygon(np.cumsum(v, axis=0))
+
+
+def ellipse_polygon(n: int, seed, aspect: float = 4.0) -> Polygon:
+    """Random points on an ellipse of the given aspect ratio (elongated parts need more probes)."""
+    rng = np.random.default_rng(seed)
+    t = np.sort(rng.uniform(0, 2 * math.pi, n))
+    return Polygon(np.column_stack([aspect * np.cos(t), np.sin(t)]))
+
+
+FAMILIES = {"valtr": valtr_polygon, "ellipse": ellipse_polygon}
+
+
+def instance(family: str, n: int, seed: int, slack: float, milp: bool) -> dict:
+    P = FAMILIES[family](n, seed)
+    sigma = 0.05 * float(np.median(P.edge_lengths))
+    eps = sigma / 50
+
+    def setup():
+        pl = initial_probes(P, sigma)
+        S = displacement_polytope(pl.probes, eps)
+        return pl, S
+
+    t_setup, (pl, S) = best_time(setup, repeat=2)
+    pr = pl.probes
+    row = {"family": family, "n": P.n, "seed": seed, "slack": slack, "probes": len(pr), "short_edges": len(pl.short_edges),
+           "t_setup": t_setup}
+    target = (1 + slack) * S.gamma
+    prob = CoverProblem(pr, eps, target)
+
+    def recheck(sel):
+        return displacement_polytope(pr.subset(sel.indices), eps).gamma / S.gamma
+
+    t_bg, bg = best_time(lambda: bronnimann_goodrich(prob, seed=seed), repeat=2)
+    t_gr, gr = best_time(lambda: greedy_deepest_cut(prob), repeat=2)
+    t_un, un = best_time(lambda: bronnimann_goodrich(prob, seed=seed, paired=False), repeat=1)
+    row.update({"t_bg": t_bg, "t_greedy": t_gr, "t_bg_unpaired": t_un,
+                "bg": bg.count, "bg_raw": bg.raw_count, "greedy": gr.count, "greedy_raw": gr.raw_count,
+                "unpaired_probes": un.count, "unpaired_halfspaces": un.info.get("halfspaces"),
+                "q_bg": recheck(bg), "q_greedy": recheck(gr), "q_unpaired": recheck(un)})
+    assert bg.feasible and gr.feasible and un.feasible
+    opt, dirs, t_milp = None, None, math.nan
+    if milp:
+        t0 = time.perf_counter()
+        m, dirs = exact_milp(prob, time_limit=MILP_TIME)
+        t_milp = time.perf_counter() - t0
+        if m.optimal:
+            opt = m.count
+    t0 = time.perf_counter()
+    lp, lb = lp_lower_bound(prob, dirs, n_directions=64)
+    row.update({"t_milp": t_milp, "t_lp": time.perf_counter() - t0, "opt": opt if opt is not None else "",
+                "lp": lp, "lb": lb})
+    ref = opt if opt is not None else lb
+    row.update({"ref": "opt" if opt is not None else "lb", "bg_ratio": bg.count / ref,
+                "greedy_ratio": gr.count / ref, "unpaired_ratio": un.count / ref})
+    return row
+
+
+def main(quick: bool = False) -> dict:
+    sizes = [8, 16, 32, 64, 128, 256] if quick else [8, 16, 32, 64, 128, 256, 512, 1024, 2048, 4096, 10000]
+    rows = []
+    for n in sizes:
+        seeds = range(3) if n <= 64 else range(2) if n <= 1024 else range(1)
+        for family in FAMILIES:
+            for slack in (0.0, 0.01, 0.1):
+                for s in seeds:
+                    r = instance(family, n, s, slack, milp=n <= MILP_MAX_EDGES)
+                    rows.append(r)
+                    print(f"  {family} n={n} seed={s} slack={slack}: bg={r['bg']} greedy={r['greedy']} "
+                          f"unpaired={r['unpaired_probes']} opt={r['opt']} lb={r['lb']} t_bg={r['t_bg']:.3g}s "
+                          f"t_setup={r['t_setup']:.3g}s", flush=True)
+    big = [r for r in rows if r["n"] >= 64]
+    ns = [r["n"] for r in big]
+    with_opt = [r for r in rows if r["ref"] == "opt"]
+    largest = max(r["n"] for r in rows)
+    t_largest = max(r["t_setup"] + r["t_bg"] for r in rows if r["n"] == largest)
+    summary = {
+        "slope_bg_total": loglog_slope(ns, [r["t_setup"] + r["t_bg"] for r in big]),
+        "slope_bg_selection_only": loglog_slope(ns, [r["t_bg"] for r in big]),
+        "slope_greedy_selection_only": loglog_slope(ns, [r["t_greedy"] for r in big]),
+        "slope_setup": loglog_slope(ns, [r["t_setup"] for r in big]),
+        "slope_n_log2n_reference": loglog_slope(ns, [n * math.log(n) ** 2 for n in ns]),
+        "instances_with_optimum": len(with_opt),
+        "max_bg_over_opt": max(r["bg_ratio"] for r in with_opt),
+        "max_greedy_over_opt": max(r["greedy_ratio"] for r in with_opt),
+        "max_unpaired_over_opt": max(r["unpaired_ratio"] for r in with_opt),
+        "mean_bg_over_opt": float(np.mean([r["bg_ratio"] for r in with_opt])),
+        "bg_within_2x_of_opt_everywhere": all(r["bg_ratio"] <= 2 for r in with_opt),
+        "greedy_within_2x_of_opt_everywhere": all(r["greedy_ratio"] <= 2 for r in with_opt),
+        "max_bg_over_lb_no_opt": max([r["bg_ratio"] for r in rows if r["ref"] == "lb"] or [float("nan")]),
+        "max_quality_ratio_bg": max(r["q_bg"] for r in rows),
+        "max_quality_ratio_greedy": max(r["q_greedy"] for r in rows),
+        "largest_n": largest,
+        "largest_total_seconds_bg": t_largest,
+        "largest_under_10s": t_largest < 10.0,
+        "max_milp_seconds": max(r["t_milp"] for r in rows if not math.isnan(r["t_milp"])),
+        "median_milp_over_bg_time": float(np.median([r["t_milp"] / r["t_bg"] for r in with_opt])),
+        "max_opt_count": max(r["opt"] for r in with_opt),
+        "max_bg_count": max(r["bg"] for r in rows),
+        "unpaired_over_paired_max": max(r["unpaired_probes"] / r["bg"] for r in rows),
+        "unpaired_halfspaces_over_paired_probes_max": max(r["unpaired_halfspaces"] / r["bg"] for r in rows),
+    }
+    notes = __doc__ + (
+        "\nColumns: probes = initial probes (2 per edge that holds them); t_setup = placement + Gamma of the "
+        "initial set; t_bg / t_greedy / t_bg_unpaired = selection time; bg, greedy = probes chosen (after "
+        "pruning; *_raw before); unpaired_* = Bronnimann-Goodrich on the 2k half-spaces as unrelated elements; "
+        "q_* = exact Gamma of the chosen set over Gamma of the initial set; opt = MILP optimum (blank: not "
+        "computed or not finished); lp, lb = LP relaxation and its integer bound; *_ratio = count / (opt or lb).")
+    write_results("bench_probing", rows, summary, notes)
+    return summary
+
+
+if __name__ == "__main__":
+    import sys
+
+    print(main(quick="--quick" in sys.argv))
