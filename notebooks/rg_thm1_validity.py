@@ -143,7 +143,10 @@ save_figure(fig, "rg_thm1_valid_example")
 #
 # * Every random polygon's `d` (hull of random points, sizes 1e-3 to 50, offsets up
 #   to 1e3): accepted by the printed and the corrected check; the constructed
-#   polygon's exact `d` compared with the input (exact sup norm, relative to size).
+#   polygon's exact `d` compared with the input (exact sup norm, relative to size),
+#   for the corrected construction, the proof's (half-chain from a maximum to the
+#   maximum pi later, Lemma 2 lengths halved, then the point reflection) and the
+#   proof read literally (edges between two *adjacent* maxima only).
 # * The same `d` with a small downward jump added inside its longest piece (where
 #   `d` is not flat): how often the printed conditions still hold, and how often
 #   the corrected check accepts it (never, by the argument above).
@@ -153,7 +156,7 @@ save_figure(fig, "rg_thm1_valid_example")
 # %%
 rng = np.random.default_rng(20260)
 n_polys = 100 if fast_mode() else 2000
-accepted_printed = accepted = printed_built_ok = 0
+accepted_printed = accepted = printed_built_ok = one_max = literal_ok = 0
 max_err = max_err_printed = 0.0
 kinks_tested = kinks_pass_printed = kinks_valid = 0
 for _ in range(n_polys):
@@ -170,6 +173,10 @@ for _ in range(n_polys):
     e_pr = compare_functions(dP, diameter_function(pr.polygon)).max_error
     printed_built_ok += pr.is_convex_polygon and e_pr <= 1e-9
     max_err_printed = max(max_err_printed, e_pr)
+    # the outline read literally: edges between two adjacent maxima only
+    one_max += len(dP.maxima) == 1
+    lit = printed_construction(dP.to_dict(), span="adjacent-maxima")
+    literal_ok += lit.polygon is not None and compare_functions(dP, diameter_function(lit.polygon)).equal
     # a downward kink inside the longest piece
     p = max(dP.to_dict()["pieces"], key=lambda r: r["end"] - r["start"])
     psi = p["start"] + rng.uniform(0.2, 0.8) * (p["end"] - p["start"])
@@ -183,7 +190,7 @@ for _ in range(n_polys):
     kinks_valid += validate_diameter_function(g).valid
 
 n_funcs = 200 if fast_mode() else 5000
-signed_pass_printed = signed_truly_valid = signed_valid = signed_false_accept = 0
+signed_used = signed_pass_printed = signed_truly_valid = signed_valid = signed_false_accept = 0
 for _ in range(n_funcs):
     z = int(rng.integers(2, 9))
     t = np.sort(rng.uniform(0, math.pi, z))
@@ -191,6 +198,7 @@ for _ in range(n_funcs):
         continue
     c = rng.uniform(0.05, 2.0, z) * np.where(rng.random(z) < 0.2, -1, 1)
     g = function_from_slope_jumps(t, c)
+    signed_used += 1
     held = printed_conditions(g).holds
     truth = bool(np.all(c > 0))
     signed_pass_printed += held
@@ -205,10 +213,12 @@ summary = {
     "max_construction_error_rel": max_err,
     "printed_construction_convex_and_exact": int(printed_built_ok),
     "max_printed_construction_error_rel": max_err_printed,
+    "polygons_with_one_maximum_in_0_pi": int(one_max),
+    "literal_adjacent_maxima_reading_exact": int(literal_ok),
     "downward_kinks_tested": kinks_tested,
     "downward_kinks_passing_printed": int(kinks_pass_printed),
     "downward_kinks_called_valid": int(kinks_valid),
-    "signed_jump_functions": n_funcs,
+    "signed_jump_functions": signed_used,
     "signed_pass_printed": int(signed_pass_printed),
     "signed_truly_valid": int(signed_truly_valid),
     "signed_printed_false_accepts": int(signed_false_accept),
