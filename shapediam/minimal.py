@@ -270,15 +270,28 @@ def _mitm(seg: Segments, all_solutions: bool, time_limit: float | None) -> Minim
             kb = (B[:, 0] - lo[0]) * span[1] + (B[:, 1] - lo[1])
         else:
             return _mitm_python(seg, m1, all_solutions)
-        ob = np.argsort(kb, kind="stable")
-        kbs = kb[ob]
-        left = np.searchsorted(kbs, ka, side="left")
-        right = np.searchsorted(kbs, ka, side="right")
-        hit = np.flatnonzero(right > left)
-        for i in hit:
-            for j in ob[left[i]:right[i]]:
-                pairs.append((int(i), int(j)))
-                if not all_solutions:
+        # Sorting the bare keys is several times faster than argsort; the few
+        # common keys are then located by a linear scan each.
+        kas, kbs = np.sort(ka), np.sort(kb)
+        pos = np.minimum(np.searchsorted(kbs, kas), len(kbs) - 1)
+        common = np.unique(kas[kbs[pos] == kas])
+        if len(common) <= 64:
+            groups = [(np.flatnonzero(ka == c), np.flatnonzero(kb == c)) for c in common]
+        else:
+            ob = np.argsort(kb, kind="stable")
+            left = np.searchsorted(kb[ob], common, side="left")
+            right = np.searchsorted(kb[ob], common, side="right")
+            oa = np.argsort(ka, kind="stable")
+            la = np.searchsorted(ka[oa], common, side="left")
+            ra = np.searchsorted(ka[oa], common, side="right")
+            groups = [(oa[la[g]:ra[g]], ob[left[g]:right[g]]) for g in range(len(common))]
+        for I, J in groups:
+            for i in I:
+                for j in J:
+                    pairs.append((int(i), int(j)))
+                    if not all_solutions:
+                        break
+                if pairs and not all_solutions:
                     break
             if pairs and not all_solutions:
                 break

@@ -56,6 +56,7 @@ __all__ = [
     "EquiReduction", "equi_to_equalset",
     "equalset_to_mpfs", "mpfs_certificate_from_equalset", "equalset_certificate_from_mpfs", "solve_mpfs",
     "mpfs_to_mpfd", "mpfd_certificate_from_mpfs", "mpfs_certificate_from_mpfd", "solve_mpfd",
+    "hard_equalset_instance",
 ]
 
 
@@ -414,3 +415,45 @@ def solve_mpfd(d: DiameterFunction, method: str = "mitm"):
     """MINIMAL_POLYGON_FROM_DIAMETER_FUNCTION: a minimal polygon with ``d`` or None."""
     res = minimal_polygons(d, method=method)
     return res.polygons[0] if res.exists else None
+
+
+# -- hard instances (the benchmark's) --------------------------------------------------------------------
+def hard_equalset_instance(n: int, yes: bool, seed=None):
+    """An EQUALSET_PARTITION instance with numbers near ``2^n`` and a known answer.
+
+    Numbers of ``n`` bits make the ``C(n, n/2)`` balanced sums spread over a
+    range about ``2^n`` wide, so few sign choices come close and no pruning
+    by magnitude helps.
+
+    * ``yes``: ``n - 1`` random numbers in ``[2^n, 2^(n+1))``; a random half S
+      containing the last index, whose value is set to balance the sums.
+      Returns ``(a, S)``.
+    * no: every number is 1 mod 3 except the last, 2 mod 3; a balanced
+      signing then sums to +-1 mod 3, never 0. Returns ``(a, None)``.
+
+    Parameters
+    ----------
+    n : int, even, >= 4
+    """
+    if n < 4 or n % 2:
+        raise InvalidInputError(f"n must be even and >= 4, got {n}")
+    rng = np.random.default_rng(seed)
+    lo, hi = 2**n, 2 ** (n + 1)
+    for _ in range(1000):
+        if yes:
+            a = [int(lo + int(rng.integers(0, 2**62)) % (hi - lo)) for _ in range(n - 1)]
+            others = rng.permutation(n - 1)[: n // 2 - 1]
+            S = set(int(i) for i in others) | {n - 1}
+            rest = [i for i in range(n - 1) if i not in S]
+            last = sum(a[i] for i in rest) - sum(a[i] for i in S if i != n - 1)
+            a.append(last)
+            if last > 0 and len(set(a)) == n:
+                S = frozenset(S)
+                assert is_equi_partition(a, S)
+                return tuple(a), S
+        else:
+            k = [int(lo // 3 + int(rng.integers(0, 2**62)) % ((hi - lo) // 3)) for _ in range(n)]
+            a = [3 * x + 1 for x in k[:-1]] + [3 * k[-1] + 2]
+            if len(set(a)) == n:
+                return tuple(a), None
+    raise InvalidInputError("could not draw an instance")  # pragma: no cover

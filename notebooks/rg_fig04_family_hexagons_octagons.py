@@ -1,0 +1,60 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+
+# %% [markdown]
+# # Rao & Goldberg, Fig. 4: many hexagons / octagons share a triangle's / quadrilateral's d
+#
+# Theorem 3 via Theorem 2: the polygons with the diameter function of P are the
+# points `a` of the polytope `{a in prod [0, t_j] : sum (2 a_j - t_j) u_j = 0}`
+# (dimension `|Phi| - 2`). A triangle's family is a segment (dimension 1): its
+# ends are the triangle and its point reflection, every interior point a
+# hexagon. A quadrilateral without parallel edges has a 2-dimensional family
+# of octagons. Members are drawn uniformly from the polytope (seeded).
+
+# %%
+import math
+
+import numpy as np
+
+from shapediam import Polygon, diameter_function
+from shapediam.family import PolygonFamily, distinct_polygons, is_family_member
+from shapediam.plotting import COLORS, fast_mode, figure, save_figure, save_table
+
+triangle = Polygon([[0, 0], [4, 0], [1.2, 2.6]])
+quad = Polygon([[0, 0], [4, 0], [3.2, 2.2], [0.6, 1.6]])
+count = 4 if fast_mode() else 6
+rows = []
+fig, axes = figure(2, count + 1, figsize=(2.0 * (count + 1), 4.4))
+for r, P in enumerate([triangle, quad]):
+    fam = PolygonFamily.from_polygon(P)
+    d = diameter_function(P)
+    members = fam.sample(count, seed=4 + r)
+    ok = all(is_family_member(Q, d) for Q in members) and distinct_polygons([P] + members)
+    rows.append({"part": ["triangle", "quadrilateral"][r], "|Phi|": fam.Z, "dimension": fam.dimension,
+                 "members drawn": count, "member sizes (edges)": ", ".join(str(Q.n) for Q in members),
+                 "all convex, distinct, same d": ok})
+    for c, Q in enumerate([P] + members):
+        ax = axes[r, c]
+        v = np.vstack([Q.vertices, Q.vertices[:1]]) - Q.centroid
+        ax.fill(v[:, 0], v[:, 1], color="0.88" if c else COLORS[0], alpha=1.0 if c else 0.35, ec="k", lw=1)
+        ax.set_aspect("equal")
+        ax.set_xlim(-3.2, 3.2)
+        ax.set_ylim(-2.2, 2.2)
+        ax.set_xticks([])
+        ax.set_yticks([])
+        ax.set_title("given" if c == 0 else f"{Q.n} edges")
+fig.suptitle("Polygons with the diameter function of a triangle (top) and of a quadrilateral (bottom)")
+save_figure(fig, "rg_fig04_family_hexagons_octagons")
+save_table(rows, "rg_fig04_family_summary")
+rows

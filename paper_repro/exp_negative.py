@@ -1,0 +1,93 @@
+"""Experiment on Rao & Goldberg's negative results (Section 2.1).
+
+For random polygons and random lattice polygons: how often a minimal polygon
+(no parallel edges) with the same diameter function exists, how many there
+are up to translation (a polygon and its point reflection both counted), and
+how often a non-congruent minimal twin exists (Theorem 4's phenomenon).
+
+Random polygons: ``n`` vertices at sorted uniform angles on radii in
+``[0.5, 1.5]``. Lattice polygons: the hull of ``k`` uniform points of the grid
+``{0..N}^2``; their orientation vectors are exact integers, so the search is
+exact. ``run(quick)`` returns the table rows; the notebook
+``notebooks/rg_negative_results_experiment.py`` plots them.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import Counter
+
+import numpy as np
+
+from shapediam import Polygon
+from shapediam.errors import DegenerateGeometryError
+from shapediam.minimal import are_congruent, minimal_polygons, problem_from_polygon
+
+__all__ = ["random_polygon", "random_lattice_polygon", "analyse", "run"]
+
+
+def random_polygon(rng, n: int) -> Polygon:
+    ang = np.sort(rng.uniform(0, 2 * math.pi, n))
+    r = rng.uniform(0.5, 1.5, n)
+    return Polygon(np.column_stack([r * np.cos(ang), r * np.sin(ang)]))
+
+
+def random_lattice_polygon(rng, N: int, k: int = 12) -> Polygon:
+    while True:
+        pts = rng.integers(0, N + 1, (k, 2))
+        try:
+            return Polygon(pts)
+        except DegenerateGeometryError:
+            continue
+
+
+def analyse(P: Polygon) -> dict:
+    """Minimal polygons of P's diameter function: exists, count, non-congruent twin."""
+    seg = problem_from_polygon(P)
+    res = minimal_polygons(P, all_solutions=True, method="mitm")
+    polys = list(res.polygons)
+    classes: list = []
+    for q in polys:
+        if not any(are_congruent(q, c) for c in classes):
+            classes.append(q)
+    return {"n": P.n, "Z": seg.n, "parallel_pairs": P.n_parallel_pairs, "exists": res.exists,
+            "count": len(polys), "congruence_classes": len(classes), "twin": len(classes) >= 2,
+            "exact": seg.exact, "bound_2_pow_Z_minus_1": 2 ** (seg.n - 1)}
+
+
+def _summarise(label, records) -> dict:
+    m = len(records)
+    counts = Counter(r["count"] for r in records)
+    return {"family": label, "samples": m,
+            "mean_Z": float(np.mean([r["Z"] for r in records])),
+            "with_parallel_edges": sum(r["parallel_pairs"] > 0 for r in records) / m,
+            "minimal_exists": sum(r["exists"] for r in records) / m,
+            "mean_count_if_exists": (float(np.mean([r["count"] for r in records if r["exists"]]))
+                                     if any(r["exists"] for r in records) else 0.0),
+            "max_count": max(r["count"] for r in records),
+            "twin": sum(r["twin"] for r in records) / m,
+            "count_histogram": {str(k): v for k, v in sorted(counts.items())},
+            "count_within_bound": all(r["count"] <= r["bound_2_pow_Z_minus_1"] for r in records)}
+
+
+def run(quick: bool = False, seed: int = 1993) -> dict:
+    """Both families of random parts; returns ``{"rows": [...], "records": {...}}``."""
+    rng = np.random.default_rng(seed)
+    samples = 25 if quick else 200
+    rows, records = [], {}
+    for n in ([4, 8] if quick else [3, 4, 6, 8, 10]):
+        recs = [analyse(random_polygon(rng, n)) for _ in range(samples)]
+        records[f"random n={n}"] = recs
+        rows.append(_summarise(f"random n={n}", recs))
+    for N in ([3, 8] if quick else [2, 3, 5, 8, 12, 20]):
+        recs = [analyse(random_lattice_polygon(rng, N)) for _ in range(samples)]
+        records[f"lattice N={N}"] = recs
+        rows.append(_summarise(f"lattice N={N}", recs))
+    return {"rows": rows, "records": records}
+
+
+if __name__ == "__main__":  # pragma: no cover
+    import json
+
+    out = run()
+    print(json.dumps(out["rows"], indent=1))
