@@ -70,6 +70,36 @@ b.set_xlim(0, 180)
 b.set_yticks([0, 90, 180])
 b.legend(loc="center left")
 save_figure(fig, "rg_fig09_transfer_function")
+
+# %% [markdown]
+# The same cross-check on random parts: half of them centrally symmetric
+# (every edge has a parallel twin, like the rectangle), five random initial
+# orientations each, skipping orientations within 1e-5 rad of a maximum.
+
+# %%
+rng = np.random.default_rng(9)
+n_parts = 30 if fast_mode() else 200
+checked = agreed = 0
+for i in range(n_parts):
+    m = int(rng.integers(3, 11))
+    if i % 2:
+        half = max(2, m // 2)
+        ang = np.sort(rng.uniform(0, math.pi, half))
+        vec = np.column_stack([np.cos(ang), np.sin(ang)]) * rng.uniform(0.2, 2.0, half)[:, None]
+        vec = np.vstack([vec, -vec])
+        P = Polygon(np.vstack([[0, 0], np.cumsum(vec, axis=0)[:-1]]))
+    else:
+        ang = np.sort(rng.uniform(0, 2 * math.pi, m))
+        r = rng.uniform(0.5, 1.5, m)
+        P = Polygon(np.column_stack([r * np.cos(ang), r * np.sin(ang)]))
+    tfP = transfer_function(P)
+    for p0 in rng.uniform(0, math.pi, 5):
+        if np.min(np.abs(np.remainder(tfP.boundaries - p0 + math.pi / 2, math.pi) - math.pi / 2)) < 1e-5:
+            continue
+        checked += 1
+        agreed += bool(orientations_close(squeeze(P, p0), tfP(p0), 1e-7))
+print(f"random parts: simulator agrees with Gamma in {agreed}/{checked} squeezes")
 save_json({"boundaries_deg": deg(tf.boundaries).tolist(), "fixed_points_deg": deg(tf.fixed_points).tolist(),
-           "step_diameters": tf.step_diameters.tolist(), "simulator_agrees": agree, "samples": len(samples)},
+           "step_diameters": tf.step_diameters.tolist(), "simulator_agrees": agree, "samples": len(samples),
+           "random_parts": n_parts, "random_squeezes": checked, "random_agree": agreed},
           "rg_fig09_transfer_function")
