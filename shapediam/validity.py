@@ -77,6 +77,7 @@ __all__ = [
     "Validity",
     "validate_diameter_function",
     "is_valid_diameter_function",
+    "polygon_with_diameter_function",
     "polygon_from_slope_jumps",
     "function_from_slope_jumps",
     "PrintedConstruction",
@@ -734,6 +735,20 @@ def validate_diameter_function(f) -> Validity:
 def is_valid_diameter_function(f) -> bool:
     """``validate_diameter_function(f).valid``."""
     return validate_diameter_function(f).valid
+
+
+def polygon_with_diameter_function(f) -> Polygon:
+    """A polygon whose diameter function is ``f`` (corrected Theorem 1).
+
+    Raises
+    ------
+    InvalidDiameterFunctionError
+        When no polygon has ``f``; ``reasons`` lists why.
+    """
+    v = validate_diameter_function(f)
+    if not v.valid:
+        raise InvalidDiameterFunctionError("not a diameter function: " + "; ".join(v.reasons), list(v.reasons))
+    return v.polygon
 
 
 def polygon_from_slope_jumps(transitions, jumps) -> Polygon:

@@ -426,3 +426,14 @@ def test_large_polygon_round_trip():
     P = Polygon(np.column_stack([3 * np.cos(a), np.sin(a)]) + [1e3, 0])
     v = validate_diameter_function(diameter_function(P))
     assert v.valid and v.comparison.max_error <= REL_TOL
+
+
+def test_polygon_with_diameter_function_raises_with_reasons():
+    from shapediam import InvalidDiameterFunctionError
+    from shapediam.validity import polygon_with_diameter_function
+
+    d = diameter_function(Polygon(shapes.HOUSE))
+    assert compare_functions(d, diameter_function(polygon_with_diameter_function(d))).equal
+    with pytest.raises(InvalidDiameterFunctionError, match="slope jumps down") as info:
+        polygon_with_diameter_function(downward_kink_counterexample())
+    assert len(info.value.reasons) == 1
