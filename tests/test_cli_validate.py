@@ -1,7 +1,6 @@
 """``shapediam validate`` on good and bad inputs (spec.md)."""
 
 import json
-import math
 
 import numpy as np
 import pytest
