@@ -101,13 +101,21 @@ def test_best_of_size_against_exhaustive():
         assert found.gamma <= 1.1 * ex.gamma
 
 
-def test_end_probes_contain_the_optimal_placement_on_a_grid():
-    """4.2 claims the end probes contain the optimal placement: compare with a grid of 5 positions per edge."""
-    P = Polygon(shapes.EQUILATERAL)
-    sigma = 0.02
-    ends = initial_probes(P, sigma).probes
-    grid = grid_probes(P, sigma, 5)
-    for k in (3, 4):
-        e = best_subset_exhaustive(ends, EPS, k).gamma
-        g = best_subset_exhaustive(grid, EPS, k).gamma
-        assert e <= g * (1 + 1e-9), (k, e, g)
+def test_end_probes_do_not_contain_the_best_k_placement_on_a_quadrilateral():
+    """Differs from 4.2: for a fixed number of probes, interior positions can beat every end-probe subset.
+
+    (With all end probes present interior probes are redundant -- see
+    test_probing_displacement.py::test_interior_probes_are_redundant -- but the
+    best k-subset need not consist of end probes.)
+    """
+    P = Polygon(shapes.QUADRILATERAL)
+    ends = initial_probes(P, 0.02).probes
+    grid = grid_probes(P, 0.02, 4)
+    e = best_subset_exhaustive(ends, EPS, 3).gamma
+    g = best_subset_exhaustive(grid, EPS, 3).gamma
+    assert g < e * (1 - 1e-3), (e, g)
+    # The triangle: the best 5 probes use a mid-edge probe and beat every 5 of the 6 end probes by 12%.
+    T = Polygon(shapes.EQUILATERAL)
+    e5 = best_subset_exhaustive(initial_probes(T, 0.02).probes, EPS, 5)
+    g5 = best_subset_exhaustive(grid_probes(T, 0.02, 6), EPS, 5)
+    assert g5.gamma < 0.9 * e5.gamma
