@@ -73,7 +73,10 @@ class DiameterFunction:
             raise InvalidInputError("every amplitude l_j must be positive")
         self._phi = _ro(phi)
         self._l = _ro(l)
-        self._alpha = _ro(mod_2pi(alpha))
+        if alpha.size and alpha.min() >= 0 and alpha.max() < 2 * PI - ANGLE_TOL:
+            self._alpha = _ro(alpha)  # already what mod_2pi would return
+        else:
+            self._alpha = _ro(mod_2pi(alpha))
         self._t = None if perimeters is None else _ro(perimeters)
         self.polygon = polygon
 
@@ -129,6 +132,10 @@ class DiameterFunction:
         """t at each transition, ``(Z,)`` float."""
         return self._t if self._t is not None else self.slope_jumps
 
+    @cached_property
+    def _phase_pair(self):
+        return self._phases()
+
     def _phases(self):
         """Phases ``x = phi_j + alpha`` of the pieces after and before each transition.
 
@@ -140,7 +147,9 @@ class DiameterFunction:
         prev = np.roll(np.arange(self.Z), 1)
         at = phi.copy()
         at[0] += PI
-        wrap = lambda x: PI - np.remainder(PI - x, 2 * PI)  # noqa: E731  (-pi, pi]
+        def wrap(x):  # to (-pi, pi]
+            return x - 2 * PI * np.ceil((x - PI) / (2 * PI))
+
         return wrap(at + a[prev]), wrap(phi + a)
 
     @cached_property
@@ -150,7 +159,7 @@ class DiameterFunction:
         # places interior maxima, so that every piece whose crest counts as a
         # maximum rises out of its start and falls into its end: minima and
         # maxima alternate by construction.
-        x_left, x_right = self._phases()
+        x_left, x_right = self._phase_pair
         left_rising = x_left <= ANGLE_TOL  # a crest at (or within tol of) phi_j: lower to the left
         right_rising = x_right < -ANGLE_TOL  # crest strictly to the right
         kind = np.ones(self.Z, int)
@@ -178,7 +187,7 @@ class DiameterFunction:
         # The crest of piece j sits where its phase phi + alpha_j is 0; it is
         # inside the piece when the phase rises through 0 with ANGLE_TOL to
         # spare at both ends (the rule _kind uses at the transitions).
-        x_left, x_right = self._phases()
+        x_left, x_right = self._phase_pair
         end_phase = np.roll(x_left, -1)
         inside = (x_right < -ANGLE_TOL) & (end_phase > ANGLE_TOL)
         crest = self._phi - x_right
@@ -312,7 +321,8 @@ def diameter_function(polygon) -> DiameterFunction:
     P = polygon if isinstance(polygon, Polygon) else Polygon(polygon)
     V = P.vertices
     n = len(V)
-    theta = mod_2pi(P.edge_directions)
+    theta = P.edge_directions  # in [0, 2 pi]; as mod_2pi: within ANGLE_TOL of 2 pi is 0
+    theta = np.where(theta >= 2 * PI - ANGLE_TOL, 0.0, theta)
     k0 = int(np.argmin(theta))
     V = np.roll(V, -k0, axis=0)
     theta = np.roll(theta, -k0)
@@ -334,11 +344,13 @@ def diameter_function(polygon) -> DiameterFunction:
     lower_passed = np.cumsum(is_lower[order])[last]
     upper_passed = np.cumsum(~is_lower[order])[last]
     n_lower = int(is_lower.sum())
-    lo = V[lower_passed % n]
-    hi = V[(n_lower + upper_passed) % n]
-    u = hi - lo
+    hi_idx = n_lower + upper_passed
+    hi_idx = np.where(hi_idx >= n, hi_idx - n, hi_idx)
+    lo_idx = np.where(lower_passed >= n, lower_passed - n, lower_passed)
+    u = V[hi_idx] - V[lo_idx]
     l = np.hypot(u[:, 0], u[:, 1])
     alpha = np.arctan2(u[:, 0], u[:, 1])
+    alpha = np.where(alpha < 0, alpha + 2 * PI, alpha) + 0.0  # [0, 2 pi], as mod_2pi would give
     t = np.bincount(gid, weights=lengths[order], minlength=Z)
     return DiameterFunction(transitions, l, alpha, perimeters=t, polygon=P)
 
@@ -361,6 +373,14 @@ def width_bruteforce(points, phi) -> np.ndarray:
     pts = np.asarray(points, float)
     pts = pts - pts.mean(axis=0)
     phi = np.atleast_1d(np.asarray(phi, float))
-    nrm = np.column_stack([-np.sin(phi), np.cos(phi)])
-    proj = pts @ nrm.T
-    return proj.max(axis=0) - proj.min(axis=0)
+    nx, ny = -np.sin(phi), np.cos(phi)
+    x, y = np.ascontiguousarray(pts[:, 0]), np.ascontiguousarray(pts[:, 1])
+    # Angles in blocks so the (points x angles) projection stays ~2^20
+    # numbers; elementwise products, not a (n, 2) @ (2, k) matmul, which
+    # BLAS handles poorly for such thin shapes.
+    block = max(1, (1 << 20) // max(len(pts), 1))
+    out = np.empty(len(phi))
+    for s in range(0, len(phi), block):
+        proj = nx[s:s + block, None] * x + ny[s:s + block, None] * y  # (k, n): reduce along rows
+        out[s:s + block] = proj.max(axis=1) - proj.min(axis=1)
+    return out

@@ -315,7 +315,9 @@ class Polygon:
     def edge_directions(self) -> np.ndarray:
         """Direction angle of each edge vector in ``[0, 2 pi)``, ``(n,)`` float."""
         e = self.edges
-        return _readonly(np.remainder(np.arctan2(e[:, 1], e[:, 0]), 2 * math.pi))
+        a = np.arctan2(e[:, 1], e[:, 0])
+        # Same numbers as np.remainder(a, 2 pi) for a in [-pi, pi], several times faster.
+        return _readonly(np.where(a < 0, a + 2 * math.pi, a) + 0.0)
 
     @cached_property
     def edge_orientations(self) -> np.ndarray:

@@ -98,7 +98,7 @@ def test_transition_kinds_match_brute_force_one_sided_slopes(P):
     h = 1e-6
     # Skip polygons with a crest within 1e-4 rad of a transition (near-right
     # angles), where the one-sided slope over h is not resolvable.
-    x_left, x_right = d._phases()
+    x_left, x_right = d._phase_pair
     assume(np.min(np.abs(np.concatenate([x_left, x_right]))) > 1e-4)
     assume(np.min(np.diff(np.append(d.transitions, d.transitions[0] + math.pi))) > 10 * h)
     phi = d.transitions

@@ -1,0 +1,138 @@
+"""Exact diameter functions against the sampled approach (2048 angles).
+
+Researchers today usually sample the width of a part at evenly spaced
+angles (spatstat's habit: 2048 of them over a half-turn) and read stable
+orientations and the minimum width off the samples. shapediam computes the
+diameter function exactly (Rao & Goldberg, Section 1.2: piecewise
+sinusoidal, one piece per antipodal vertex pair) by rotating calipers, in
+O(n) after the hull. For random strictly convex polygons with n = 10^2 ...
+10^6 vertices this benchmark reports, in one process:
+
+* the time of the exact method (diameter function + its minima and maxima)
+  and of the sampled one (widths at 2048 angles in [0, pi), each O(n)), and
+  their ratio;
+* the sampled method's error in the minimum width and in the location of the
+  global minimum, and how many of the exact stable orientations (minima) it
+  sees as local minima of its samples;
+* the log-log slope of the exact method's time against n (linear: ~1);
+* the time to build the Polygon (the hull) from the vertices in order (O(n)
+  check) and from the same points shuffled (qhull).
+
+``python -m paper_repro.bench_diameter [--quick]``.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+
+import numpy as np
+
+from paper_repro.benchlib import best_time, loglog_slope, write_results
+from shapediam import Polygon, diameter_function, width_bruteforce
+
+N_ANGLES = 2048
+
+
+def smooth_convex_polygon(n: int, seed: int) -> np.ndarray:
+    """``(n, 2)`` vertices, in order, of a random strictly convex polygon.
+
+    The support points, at jittered normal directions ``theta_i``, of the
+    convex curve with support function ``h = 1 + sum a_k cos(k theta) +
+    b_k sin(k theta)`` over even ``k`` (odd harmonics do not change widths);
+    ``h + h'' > 0`` keeps the curve strictly convex, so every point is a
+    vertex and no two edges are parallel.
+    """
+    rng = np.random.default_rng(seed)
+    theta = 2 * math.pi * (np.arange(n) + rng.uniform(-0.3, 0.3, n)) / n
+    ks = np.array([2, 4, 6])
+    coef = rng.uniform(-1, 1, (3, 2))
+    coef *= 0.8 / np.sum((ks**2 - 1)[:, None] * np.abs(coef))
+    h = 1 + np.sum(coef[:, :1] * np.cos(ks[:, None] * theta) + coef[:, 1:] * np.sin(ks[:, None] * theta), axis=0)
+    dh = np.sum(-ks[:, None] * coef[:, :1] * np.sin(ks[:, None] * theta)
+                + ks[:, None] * coef[:, 1:] * np.cos(ks[:, None] * theta), axis=0)
+    c, s = np.cos(theta), np.sin(theta)
+    return np.column_stack([h * c - dh * s, h * s + dh * c])
+
+
+def exact_method(P: Polygon):
+    d = diameter_function(P)
+    return d, float(d.minima_values.min()), d.maxima
+
+
+def sampled_method(P: Polygon, angles: np.ndarray):
+    w = width_bruteforce(P.vertices, angles)
+    return w
+
+
+def _cyc(a, b):
+    diff = abs(a - b) % math.pi
+    return min(diff, math.pi - diff)
+
+
+def main(quick: bool = False) -> dict:
+    sizes = [10**2, 10**3, 10**4] if quick else [10**2, 10**3, 10**4, 10**5, 10**6]
+    angles = np.arange(N_ANGLES) * (math.pi / N_ANGLES)
+    rows = []
+    for i, n in enumerate(sizes):
+        pts = smooth_convex_polygon(n, seed=100 + i)
+        rep = 5 if n <= 10**4 else (2 if n <= 10**5 else 1)
+        t_poly, P = best_time(Polygon, pts, repeat=rep)
+        shuffled = pts[np.random.default_rng(i).permutation(n)]
+        t_poly_shuffled, P2 = best_time(Polygon, shuffled, repeat=rep)
+        assert P.n == n and not P.hull_used and P2.n == n and np.array_equal(P2.vertices, P.vertices)
+        t_exact, (d, dmin, _) = best_time(exact_method, P, repeat=max(rep, 3))
+        t_samp, w = best_time(sampled_method, P, angles, repeat=1 if n >= 10**5 else 3)
+        # Error of the sampled approach against the exact function.
+        phi_star = float(d.minima[int(np.argmin(d.minima_values))])
+        j = int(np.argmin(w))
+        prev, nxt = np.roll(w, 1), np.roll(w, -1)
+        samp_min_idx = np.flatnonzero((w < prev) & (w <= nxt))
+        # An exact minimum is "seen" when a sampled local minimum lies within one step.
+        step = math.pi / N_ANGLES
+        seen = sum(any(_cyc(angles[k], m) <= step for k in samp_min_idx) for m in d.minima)
+        # The samples themselves are exact widths (the error is the grid's only).
+        check = float(np.max(np.abs(w - d(angles))) / P.size)
+        rows.append({
+            "n": n,
+            "Z": d.Z,
+            "m (exact minima)": d.m,
+            "t_polygon_ordered_s": t_poly,
+            "t_polygon_shuffled_s": t_poly_shuffled,
+            "t_exact_s": t_exact,
+            "t_sampled_s": t_samp,
+            "sampled/exact": t_samp / t_exact,
+            "min_width_rel_err": (float(w[j]) - dmin) / dmin,
+            "argmin_err_rad": _cyc(float(angles[j]), phi_star),
+            "sampled local minima": int(len(samp_min_idx)),
+            "exact minima seen": int(seen),
+            "samples_vs_exact_max_rel": check,
+        })
+        print(f"[bench_diameter] n={n}: exact {t_exact:.4g}s, sampled {t_samp:.4g}s, ratio {t_samp / t_exact:.1f}, "
+              f"min-width err {rows[-1]['min_width_rel_err']:.2e}, argmin err {rows[-1]['argmin_err_rad']:.2e} rad, "
+              f"minima {seen}/{d.m} seen", flush=True)
+    ns = [r["n"] for r in rows]
+    te = [r["t_exact_s"] for r in rows]
+    big = [k for k, r in enumerate(rows) if r["n"] >= 10**4]
+    summary = {
+        "quick": quick,
+        "angles_sampled": N_ANGLES,
+        "exact_loglog_slope_all": loglog_slope(ns, te),
+        "exact_loglog_slope_n>=1e4": loglog_slope([ns[k] for k in big], [te[k] for k in big]) if len(big) >= 2 else float("nan"),
+        "sampled_loglog_slope": loglog_slope(ns, [r["t_sampled_s"] for r in rows]),
+        "polygon_ordered_loglog_slope_n>=1e4": loglog_slope([ns[k] for k in big], [rows[k]["t_polygon_ordered_s"] for k in big]) if len(big) >= 2 else float("nan"),
+        "ratio_at_largest_n": rows[-1]["sampled/exact"],
+        "max_min_width_rel_err": max(r["min_width_rel_err"] for r in rows),
+        "max_argmin_err_rad": max(r["argmin_err_rad"] for r in rows),
+        "max_samples_vs_exact_rel": max(r["samples_vs_exact_max_rel"] for r in rows),
+    }
+    notes = __doc__.split("``python -m")[0].strip() + (
+        "\n\nTimes are best-of-k wall seconds on a shared 2-core machine; compare the in-process ratio. "
+        "`t_exact_s` excludes building the Polygon (the hull), which is timed separately. "
+        "`samples_vs_exact_max_rel` checks that both methods compute the same function at the sampled angles.")
+    write_results("bench_diameter", rows, summary, notes)
+    return summary
+
+
+if __name__ == "__main__":
+    print(main(quick="--quick" in sys.argv[1:]))
