@@ -62,10 +62,9 @@ def main(quick: bool = False) -> dict:
                     row["status"] = f"not run (failed at n = {failed[key]})"
                     rows.append(row)
                     continue
-                if key in last and method != "milp":  # the MILP is simply run under the cap
+                if key in last and method == "brute":  # the others run under the cap / memory guard
                     n0, t0 = last[key]
-                    # brute force doubles per segment, meet in the middle grows by sqrt(2)
-                    rate = 2.0 if method == "brute" else 2.0 ** 0.5
+                    rate = 2.0  # brute force doubles per segment
                     predicted = t0 * rate ** (n - n0)
                     if predicted > 3 * cap:
                         row["status"] = f"not run (predicted {predicted:.3g} s from n = {n0})"
@@ -119,8 +118,8 @@ def main(quick: bool = False) -> dict:
     notes = """Minimal-polygon search (MPFS) on Lemma 4 reductions of EQUALSET_PARTITION with numbers near 2^n.
 Each method decides each instance once (runs under 1 s: best of 3). `ratio_brute_over_method` is brute force's
 time over the method's on the same instance. A method is not started when its previous size's time, grown at
-its rate (brute x2 per segment, mitm x sqrt(2)), predicts more than 3x the cap, or when meet in the middle
-would need more than 2^24 sums per half; the MILP is run under the cap until it first fails. MILP "no" answers are the solver's (not certified);
+x2 per segment, predicts more than 3x the cap (brute force only), or when meet in the middle would need more
+than 2^24 sums per half (memory); the MILP is run under the cap until it first fails. MILP "no" answers are the solver's (not certified);
 yes answers are all checked exactly and mapped back to an equal-set partition."""
     write_results("bench_minimal", rows, summary, notes)
     return summary

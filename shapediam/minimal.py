@@ -39,6 +39,7 @@ import math
 import os
 import sys
 import time
+import warnings
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from fractions import Fraction
@@ -378,7 +379,9 @@ def _milp(seg: Segments, all_solutions: bool, time_limit: float | None, max_reje
             opts = {"time_limit": float(left)}
         prob = cp.Problem(cp.Minimize(0), cons + cuts)
         try:
-            with _quiet_stdout():
+            with _quiet_stdout(), warnings.catch_warnings():
+                # "inaccurate" statuses are handled below: the answer is checked exactly anyway
+                warnings.simplefilter("ignore", UserWarning)
                 prob.solve(solver=cp.HIGHS, **opts)
         except cp.error.SolverError as exc:  # pragma: no cover - solver failure
             raise SolverError(f"HiGHS failed: {exc}") from None
