@@ -21,12 +21,17 @@
 # all or none of them). Candidate beams whose sigma-strip crosses a vertex are
 # dropped. The chosen beams (Bronnimann-Goodrich with pairing by beam, checked
 # against the exact MILP) keep the quality within 10% of all beams.
+#
+# The last cell compares, on single probes of elongated random parts, BG with
+# a probe's two half-spaces paired (selecting probes) and unpaired (selecting
+# half-spaces as unrelated elements, as BG is stated), against the MILP
+# optimum: Section 7 says the unpaired sets are at worst twice as large.
 
 # %%
 import numpy as np
 
 from shapediam import Polygon
-from shapediam.plotting import fast_mode, figure, save_figure, save_json
+from shapediam.plotting import fast_mode, figure, save_figure, save_json, save_table
 from shapediam.probing import CoverProblem, bronnimann_goodrich, displacement_polytope, exact_milp, scanning_array
 from shapediam.probing.selection import greedy_deepest_cut
 
@@ -65,3 +70,37 @@ save_json({"beams": int(len(np.unique(probes.groups))), "dropped": len(dropped),
            "bg_beams": bg.count, "greedy_beams": gr.count, "milp_beams": milp.count, "milp_optimal": milp.optimal,
            "bg_gamma_ratio": bg.gamma / S.gamma, "all_or_none": bool(len(bg.indices) == 2 * bg.count)},
           "cp_fig03_scanning_array")
+
+# %%
+import math  # noqa: E402
+
+from shapediam.probing import initial_probes  # noqa: E402
+
+cmp_rows = []
+for n in ((16, 64) if fast_mode() else (16, 32, 64, 128)):
+    for seed in range(2 if fast_mode() else 4):
+        rng = np.random.default_rng(seed)
+        t = np.sort(rng.uniform(0, 2 * math.pi, n))
+        P = Polygon(np.column_stack([4 * np.cos(t), np.sin(t)]))
+        cand = initial_probes(P, 0.05 * float(np.median(P.edge_lengths))).probes
+        e = 1e-3
+        pb = CoverProblem(cand, e, 1.1 * displacement_polytope(cand, e).gamma)
+        paired = bronnimann_goodrich(pb, seed=seed)
+        unpaired = bronnimann_goodrich(pb, seed=seed, paired=False)
+        opt, _ = exact_milp(pb, time_limit=60)
+        cmp_rows.append({"n": n, "seed": seed, "optimum": opt.count, "paired": paired.count,
+                         "unpaired_probes": unpaired.count, "unpaired_halfspaces": unpaired.info["halfspaces"],
+                         "unpaired/optimum": unpaired.count / opt.count})
+fig, ax = figure(figsize=(7, 3.2))
+x = np.arange(len(cmp_rows))
+ax.bar(x - 0.27, [r["optimum"] for r in cmp_rows], 0.27, label="MILP optimum")
+ax.bar(x, [r["paired"] for r in cmp_rows], 0.27, label="BG, paired")
+ax.bar(x + 0.27, [r["unpaired_probes"] for r in cmp_rows], 0.27, label="BG, unpaired")
+ax.plot(x, [2 * r["optimum"] for r in cmp_rows], "k_", ms=14, label="2 x optimum")
+ax.set_xticks(x, [f"n={r['n']}/{r['seed']}" for r in cmp_rows], rotation=45, fontsize=7)
+ax.set_ylabel("probes")
+ax.set_ylim(0, 13.5)
+ax.legend(fontsize=7, ncol=4, loc="upper left")
+ax.set_title("pairing the two half-spaces of a probe (ellipse parts, slack 0.1)")
+save_figure(fig, "cp_fig03_pairing")
+save_table(cmp_rows, "cp_fig03_pairing")

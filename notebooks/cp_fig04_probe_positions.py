@@ -86,3 +86,26 @@ for name, P in tests.items():
 save_table(rows, "cp_fig04_end_probes_vs_grid")
 save_json({"gamma": gam, "grid": rows}, "cp_fig04_probe_positions")
 rows
+
+# %% [markdown]
+# Where 4.2's claim fails: the best five probes of an equilateral triangle
+# over a grid of positions (6 per edge) against the best five of its six end
+# probes.
+
+# %%
+T = Polygon([[0, 0], [2, 0], [1, 1.7320508]])
+ends_T = initial_probes(T, 0.02).probes
+grid_T = grid_probes(T, 0.02, 6)
+best_e = best_subset_exhaustive(ends_T, 1e-3, 5)
+best_g = best_subset_exhaustive(grid_T, 1e-3, 5)
+fig, axes = figure(1, 2, figsize=(8, 3.6))
+for ax, pr, sel, title in ((axes[0], ends_T, best_e, "best 5 of the end probes"),
+                           (axes[1], grid_T, best_g, "best 5 over the grid")):
+    v = np.vstack([T.vertices, T.vertices[:1]])
+    ax.fill(v[:, 0], v[:, 1], color="0.9", ec="k")
+    ax.plot(pr.points[:, 0], pr.points[:, 1], ".", color="0.6", ms=4)
+    ch = pr.points[sel.indices]
+    ax.plot(ch[:, 0], ch[:, 1], "o", color="C0", ms=6)
+    ax.set_aspect("equal")
+    ax.set_title(f"{title}\nGamma = {sel.gamma:.4g}")
+save_figure(fig, "cp_fig04_best5_triangle")

@@ -22,7 +22,10 @@
 # `Gamma(S)` by vertex enumeration, by duality `1 / inradius(S^D)`, by the
 # push-pull grasp quality (Theorem 1: `2 eps / Q_grasp`), by an independent
 # brute-force facet enumeration, and by the finger-force LP along the worst
-# direction.
+# direction. The printed dual point `(n_x, n_y, p_perp)` (with `eps = 1`) is
+# the computed one times `2 eps`: with `eps = 1` the bounding planes sit at 2,
+# not 1, so the printed points are twice too far out (column `dual/printed`
+# = 1 / (2 eps)).
 
 # %%
 import numpy as np
@@ -49,7 +52,11 @@ rows = []
 for k in range(len(pr)):
     rows.append({"probe": k + 1, "edge": int(pr.edge_index[k]), "p_x": pr.points[k, 0], "p_y": pr.points[k, 1],
                  "n_x": pr.normals[k, 0], "n_y": pr.normals[k, 1], "p_perp.n": pr.torques[k],
-                 "dual_x": D[k, 0], "dual_y": D[k, 1], "dual_rtheta": D[k, 2]})
+                 "dual_x": D[k, 0], "dual_y": D[k, 1], "dual_rtheta": D[k, 2],
+                 # Section 6 as printed (eps set to 1): (n_x, n_y, p_perp . n), here weighted by 1/r.
+                 "printed_x": pr.normals[k, 0], "printed_y": pr.normals[k, 1],
+                 "printed_rtheta": pr.torques[k] / pr.radius,
+                 "dual/printed": float(np.linalg.norm(D[k]) / np.linalg.norm(pr.rows[k]))})
 save_table(rows, "cp_table1_dual_points")
 rows
 

@@ -53,6 +53,7 @@ def test_default_slack(parts, capsys):
         v = np.array(p["point"]) - a
         assert abs(v[0] * (b - a)[1] - v[1] * (b - a)[0]) < 1e-9  # the point is on its edge
     assert rec["count"] == len(rec["probes"]) < rec["initial_count"]
+    assert rec["proven_minimal"] is True  # 8 candidates: the exact MILP runs and certifies the count
 
 
 def test_count_and_quality_options(parts, capsys):

@@ -550,7 +550,11 @@ def select_probes(probes: ProbeSet, eps: float, target: float, methods=("bg", "g
     found = [s for s in found if s.feasible]
     if not found:
         raise SolverError("no selection method found a feasible probe set")
-    return min(found, key=lambda s: (s.count, s.gamma))
+    best = min(found, key=lambda s: (s.count, s.gamma))
+    # A proven minimum count certifies every set of that size, whichever method found it.
+    if any(s.optimal and s.count == best.count for s in found):
+        best = replace(best, optimal=True)
+    return best
 
 
 def best_subset_of_size(probes: ProbeSet, eps: float, k: int, seed=0, steps: int = 14) -> Selection:
