@@ -79,7 +79,8 @@ def _strictly_convex_ccw_local(loc: np.ndarray) -> bool:
 def _start_at_lowest_left(idx: np.ndarray, pts: np.ndarray) -> np.ndarray:
     """Rotate a cyclic index list to begin at the smallest (x, then y) vertex."""
     h = pts[idx]
-    first = int(np.lexsort((h[:, 1], h[:, 0]))[0])
+    ties = np.flatnonzero(h[:, 0] == h[:, 0].min())  # O(n): no sort needed
+    first = int(ties[np.argmin(h[ties, 1])])
     return np.roll(idx, -first)
 
 
@@ -133,6 +134,53 @@ def _drop_collinear(idx: np.ndarray, loc: np.ndarray) -> np.ndarray:
     return np.asarray(idx, dtype=np.intp)
 
 
+def _star_peel(loc: np.ndarray, tol: float, max_passes: int = 60):
+    """Hull indices by peeling a star-shaped polygon, vectorised; None if it declines.
+
+    The points, sorted by angle about an interior point ``c`` (the centroid
+    of three extreme points), form a polygon that is star-shaped from ``c``.
+    In such a polygon a reflex vertex is never a hull vertex, and removing
+    every clearly reflex vertex at once keeps it star-shaped (no wedge about
+    ``c`` between remaining vertices reaches pi, since hull vertices stay).
+    Passes repeat until no vertex turns right by more than the tolerance;
+    near-collinear vertices are then left to :func:`_drop_collinear`.
+    Points within ``tol`` of their angular predecessor are merged first.
+    Declines (None) for flat inputs or when many passes would be needed, so
+    the caller falls back to qhull.
+    """
+    if len(loc) < 3:
+        return None
+    ia, ib = int(np.argmin(loc[:, 0])), int(np.argmax(loc[:, 0]))
+    a, b = loc[ia], loc[ib]
+    ab = b - a
+    cr = ab[0] * (loc[:, 1] - a[1]) - ab[1] * (loc[:, 0] - a[0])
+    k = int(np.argmax(np.abs(cr)))
+    if abs(cr[k]) <= ANGLE_TOL * float(np.hypot(*ab)) * float(np.hypot(*(loc[k] - a))):
+        return None
+    c = (a + b + loc[k]) / 3
+    rel = loc - c
+    idx = np.argsort(np.arctan2(rel[:, 1], rel[:, 0]), kind="stable")
+    step = np.diff(loc[idx], axis=0, append=loc[idx[:1]])
+    dup = np.all(np.abs(np.roll(step, 1, axis=0)) <= tol, axis=1)  # same place as the point before
+    dup[0] = False
+    idx = idx[~dup]
+    for _ in range(max_passes):
+        if len(idx) < 3:
+            return None
+        p = loc[idx]
+        u = p - np.roll(p, 1, axis=0)
+        v = np.roll(p, -1, axis=0) - p
+        cross = u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0]
+        reflex = cross < -ANGLE_TOL * np.hypot(u[:, 0], u[:, 1]) * np.hypot(v[:, 0], v[:, 1])
+        if not reflex.any():
+            e = np.roll(p, -1, axis=0) - p
+            if np.any(np.all(np.abs(e) <= tol, axis=1)):
+                return None  # coincident hull points the merge missed: let qhull decide
+            return idx
+        idx = idx[~reflex]
+    return None
+
+
 def _hull_indices(pts: np.ndarray) -> tuple[np.ndarray, bool]:
     """Indices into ``pts`` of the hull vertices (CCW, from the lowest-leftmost).
 
@@ -156,8 +204,33 @@ def _hull_indices(pts: np.ndarray) -> tuple[np.ndarray, bool]:
         if _strictly_convex_ccw_local(loc) and not np.any(np.all(np.abs(e) <= tol, axis=1)):
             return _start_at_lowest_left(np.ascontiguousarray(idx), pts), True
 
-    order = np.lexsort((local[:, 1], local[:, 0]))
-    srt = local[order]
+    # Akl-Toussaint: points clearly inside the polygon of the extreme points
+    # in eight directions cannot be hull vertices; drop them first.
+    cand = np.arange(n)
+    if n > 64:
+        ext = np.unique(np.array([f(g) for g in (local[:, 0], local[:, 1], local[:, 0] + local[:, 1],
+                                                 local[:, 0] - local[:, 1]) for f in (np.argmin, np.argmax)]))
+        if len(ext) >= 3:
+            q = local[ext]
+            q = q[np.argsort(np.arctan2(q[:, 1] - q[:, 1].mean(), q[:, 0] - q[:, 0].mean()))]
+            inside = np.ones(n, bool)
+            for i in range(len(q)):
+                e = q[(i + 1) % len(q)] - q[i]
+                cr = e[0] * (local[:, 1] - q[i][1]) - e[1] * (local[:, 0] - q[i][0])
+                inside &= cr > ANGLE_TOL * float(np.hypot(*e)) * scale
+            cand = np.flatnonzero(~inside)
+    loc = local[cand]
+
+    # Vectorised peeling of the angularly sorted points (no lexicographic sort).
+    hull = _star_peel(loc, tol)
+    if hull is not None:
+        hull = _drop_collinear(hull, loc)
+        if len(hull) >= 3 and _strictly_convex_ccw_local(loc[hull]):
+            return _start_at_lowest_left(cand[hull], pts), False
+
+    order = np.lexsort((loc[:, 1], loc[:, 0]))
+    srt = loc[order]
+    order = cand[order]
     # Drop coincident points first: duplicates break the turn test.
     keep = np.ones(len(srt), bool)
     keep[1:] = np.any(np.abs(np.diff(srt, axis=0)) > tol, axis=1)
@@ -187,10 +260,13 @@ def convex_hull(points) -> np.ndarray:
     """Vertices of the convex hull, counter-clockwise, no collinear vertices.
 
     A point set that already is a strictly convex polygon (either order) is
-    recognised in O(n); otherwise qhull (``scipy.spatial.ConvexHull``) on
-    coordinates centred at the bounding-box centre, followed by the
-    collinearity test of :mod:`shapediam.tolerance` (sine of the turning
-    angle) at every vertex; Andrew's monotone chain when qhull declines.
+    recognised in O(n). Otherwise, on coordinates centred at the bounding-box
+    centre and with coincident points merged: the points sorted by angle
+    about an interior point are peeled of reflex vertices in vectorised
+    passes (:func:`_star_peel`), or, when that would take many passes, qhull
+    (``scipy.spatial.ConvexHull``); then the collinearity test of
+    :mod:`shapediam.tolerance` (sine of the turning angle) at every vertex.
+    Andrew's monotone chain when qhull declines.
     The vertices returned are input points, unchanged.
 
     Parameters

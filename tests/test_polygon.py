@@ -145,3 +145,42 @@ def test_convex_hull_and_is_strictly_convex_agree():
     assert not is_strictly_convex_ccw(star)
     P = Polygon(star)
     assert P.hull_used and P.n == 5
+
+
+@given(st.integers(0, 2**31), st.sampled_from(["disk", "square", "normal", "convex", "grid"]),
+       st.sampled_from([65, 500, 5000]), st.sampled_from([(1.0, 0.0), (1e-4, 0.0), (1.0, 1e6)]))
+def test_large_point_sets_match_qhull(seed, kind, n, frame):
+    # Enough points for the Akl-Toussaint filter and the angular peeling.
+    from scipy.spatial import ConvexHull
+
+    rng = np.random.default_rng(seed)
+    if kind == "disk":
+        a, r = rng.uniform(0, 2 * math.pi, n), np.sqrt(rng.uniform(size=n))
+        pts = np.column_stack([r * np.cos(a), r * np.sin(a)])
+    elif kind == "square":
+        pts = rng.uniform(-1, 1, (n, 2))
+    elif kind == "normal":
+        pts = rng.normal(size=(n, 2))
+    elif kind == "convex":
+        a = np.sort(rng.uniform(0, 2 * math.pi, n))
+        pts = np.column_stack([2 * np.cos(a), np.sin(a)])
+    else:
+        pts = rng.integers(-5, 6, (n, 2)).astype(float)
+    s, o = frame
+    pts = pts * s + o
+    P = Polygon(rng.permutation(pts))
+    ref = pts[ConvexHull(pts).vertices]
+    ref = Polygon(ref)  # qhull's vertices, collinear ones dropped by the same rule
+    assert P.n == ref.n
+    np.testing.assert_array_equal(P.vertices, ref.vertices)
+    assert P.hull_used
+
+
+def test_shuffled_large_convex_polygon():
+    n = 20_001
+    a = 2 * math.pi * np.arange(n) / n
+    pts = np.column_stack([np.cos(a), 2 * np.sin(a)])
+    P = Polygon(pts)
+    Q = Polygon(np.random.default_rng(0).permutation(pts))
+    assert Q.hull_used and not P.hull_used
+    np.testing.assert_array_equal(P.vertices, Q.vertices)
