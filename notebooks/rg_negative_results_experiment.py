@@ -60,7 +60,7 @@ for i, c in enumerate(counts):
     bottom += h
 ax.set_xticks(x, labels, rotation=45, ha="right")
 ax.set_ylim(0, 1.3)
-ax.legend(loc="upper center", ncol=4, fontsize=7)
+ax.legend(loc="upper center", ncol=2, fontsize=7)
 ax.set_title("minimal polygons per part (distribution)")
 save_figure(fig, "rg_negative_results_experiment")
 table

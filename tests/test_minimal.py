@@ -82,11 +82,21 @@ def test_exact_integers_reject_what_floats_would_accept():
     for m in METHODS:
         r = closing_signs(seg, m)
         assert not r.exists, m
+        if m == "milp":  # HiGHS proposed float-closing choices: each was checked and cut off
+            assert r.rejected >= 1
     fl = Segments([(float(big), 0.5), (float(big + 1), 0.5), (0.0, 1.0), (0.0, 1.0)])
     assert closing_signs(fl, "brute").exists  # the float problem cannot tell them apart
 
 
-def test_milp_candidates_that_fail_the_exact_check_are_cut_off():
+def test_a_wrong_milp_candidate_is_cut_off_and_the_true_one_found():
+    big = 2**60
+    seg = Segments([(1, big), (1, big + 2), (1, 3), (1, 1)])
+    r = closing_signs(seg, "milp")
+    assert r.exists and r.rejected >= 1 and closes(seg, r.solutions[0])
+    assert r.solutions[0] == (1, -1, 1, -1)
+
+
+def test_milp_never_says_yes_wrongly_on_numbers_near_2_pow_50():
     # mod 3, no balanced signing closes (all but one element are 1 mod 3), yet
     # the numbers near 2^50 are far beyond the solver's floating tolerances
     rng = np.random.default_rng(3)
