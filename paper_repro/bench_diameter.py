@@ -105,7 +105,7 @@ def main(quick: bool = False) -> dict:
             "min_width_rel_err": (float(w[j]) - dmin) / dmin,
             "argmin_err_rad": _cyc(float(angles[j]), phi_star),
             "sampled local minima": int(len(samp_min_idx)),
-            "exact minima seen": int(seen),
+            "exact minima within a step of a sampled min": int(seen),
             "samples_vs_exact_max_rel": check,
         })
         print(f"[bench_diameter] n={n}: exact {t_exact:.4g}s, sampled {t_samp:.4g}s, ratio {t_samp / t_exact:.1f}, "
@@ -114,11 +114,14 @@ def main(quick: bool = False) -> dict:
     ns = [r["n"] for r in rows]
     te = [r["t_exact_s"] for r in rows]
     big = [k for k, r in enumerate(rows) if r["n"] >= 10**4]
+    huge = [k for k, r in enumerate(rows) if r["n"] >= 10**5]
     summary = {
         "quick": quick,
         "angles_sampled": N_ANGLES,
         "exact_loglog_slope_all": loglog_slope(ns, te),
         "exact_loglog_slope_n>=1e4": loglog_slope([ns[k] for k in big], [te[k] for k in big]) if len(big) >= 2 else float("nan"),
+        # n = 10^4 still fits in cache: above it, memory-bound time per vertex is flat.
+        "exact_loglog_slope_n>=1e5": loglog_slope([ns[k] for k in huge], [te[k] for k in huge]) if len(huge) >= 2 else float("nan"),
         "sampled_loglog_slope": loglog_slope(ns, [r["t_sampled_s"] for r in rows]),
         "polygon_ordered_loglog_slope_n>=1e4": loglog_slope([ns[k] for k in big], [rows[k]["t_polygon_ordered_s"] for k in big]) if len(big) >= 2 else float("nan"),
         "ratio_at_largest_n": rows[-1]["sampled/exact"],
