@@ -23,8 +23,6 @@
 # of octagons. Members are drawn uniformly from the polytope (seeded).
 
 # %%
-import math
-
 import numpy as np
 
 from shapediam import Polygon, diameter_function

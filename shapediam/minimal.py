@@ -49,12 +49,11 @@ import numpy as np
 from .diameter import DiameterFunction, diameter_function
 from .errors import InvalidInputError, SolverError
 from .polygon import Polygon
-from .segments import Arrangement, Segments, arrange, closes, is_convex_arrangement
+from .segments import Segments, arrange, closes, is_convex_arrangement
 from .tolerance import ANGLE_TOL, REL_TOL
 
 __all__ = [
     "METHODS",
-    "SignSolution",
     "MinimalResult",
     "SolverTimeout",
     "closing_signs",
@@ -67,6 +66,7 @@ __all__ = [
     "are_congruent",
     "minkowski_twins",
     "theorem4_pair",
+    "signs_residual",
 ]
 
 METHODS = ("brute", "mitm", "milp")
@@ -102,9 +102,6 @@ class MinimalResult:
     certified: bool
     rejected: int = 0
     info: dict = field(default_factory=dict)
-
-
-SignSolution = tuple
 
 
 # -- problem construction --------------------------------------------------------------
@@ -183,15 +180,9 @@ def _subset_sums(vec: np.ndarray) -> np.ndarray:
     return sums
 
 
-def _bits_order(m: int) -> np.ndarray:
-    # _subset_sums puts row k's "+" choice in the upper half at step k, so index
-    # i's bit k (little endian in the doubling order) is bit k of i after
-    # reversal; we keep the mapping explicit.
-    return np.arange(2**m)
-
-
 def _index_to_signs(idx: int, m: int) -> list:
     # index i of _subset_sums over m rows: row k's sign is + iff bit k of i is 1
+    # (step k of the doubling puts the "+" copies in the upper half)
     return [1 if (idx >> k) & 1 else -1 for k in range(m)]
 
 
@@ -496,6 +487,8 @@ def is_minimal_polygon(polygon, d: DiameterFunction) -> bool:
 
 @dataclass(frozen=True)
 class MinimalPolygons:
+    """Answer of :func:`minimal_polygons`: ``exists``, the ``polygons`` and the search ``result``."""
+
     exists: bool
     polygons: tuple
     result: MinimalResult
@@ -543,24 +536,24 @@ def minimal_from_segments(segments: Segments, method: str = "mitm", all_solution
     :func:`~shapediam.segments.is_convex_arrangement`.
     """
     res = closing_signs(segments, method, all_solutions, time_limit)
+    if _all_parallel(segments):  # signs may close, but no polygon has positive area
+        return MinimalResult(False, (), res.method, True, res.rejected), ()
     arrs = []
     for s in res.solutions:
-        if all(_parallel_all(segments)):
-            break
         a = arrange(segments, s)
         if not is_convex_arrangement(segments, a):
             raise SolverError("an arrangement failed the convexity check")
         arrs.append(a)
-    if res.exists and not arrs:  # all segments parallel: closing but no polygon
-        res = MinimalResult(False, (), res.method, True, res.rejected)
     return res, tuple(arrs)
 
 
-def _parallel_all(seg: Segments):
+def _all_parallel(seg: Segments) -> bool:
     v0 = seg.vectors[0]
     for v in seg.vectors[1:]:
         cr = v0[0] * v[1] - v0[1] * v[0]
-        yield (cr == 0) if seg.exact else abs(cr) <= 1e-12 * math.hypot(*v0) * math.hypot(*v)
+        if (cr != 0) if seg.exact else abs(cr) > 1e-12 * math.hypot(*v0) * math.hypot(*v):
+            return False
+    return True
 
 
 # -- congruence and Theorem 4 ---------------------------------------------------------------
@@ -619,7 +612,7 @@ def theorem4_pair() -> tuple:
     return minkowski_twins(T1, T2)
 
 
-def fraction_signs_residual(segments: Segments, signs) -> tuple:
+def signs_residual(segments: Segments, signs) -> tuple:
     """Exact residual ``sum eps_i v_i`` as Fractions (for reports)."""
     return (sum(Fraction(s) * Fraction(v[0]) for s, v in zip(signs, segments.vectors)),
             sum(Fraction(s) * Fraction(v[1]) for s, v in zip(signs, segments.vectors)))

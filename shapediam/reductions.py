@@ -40,9 +40,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .diameter import DiameterFunction, diameter_function
+from .diameter import DiameterFunction
 from .errors import InvalidInputError
-from .minimal import closing_signs, is_minimal_polygon, minimal_polygons, polygon_from_signs
+from .minimal import closing_signs, minimal_polygons
 from .polygon import Polygon
 from .segments import Arrangement, Segments, arrange, convexify, is_convex_arrangement, is_simple_arrangement
 

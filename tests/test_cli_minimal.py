@@ -1,7 +1,6 @@
 """``shapediam minimal`` and ``minimal --segments`` (spec.md)."""
 
 import json
-import math
 import subprocess
 import sys
 

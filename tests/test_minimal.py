@@ -1,6 +1,5 @@
 """Minimal polygons (Rao & Goldberg 2.1): three methods, checked certificates, Theorem 4."""
 
-import math
 
 import numpy as np
 import pytest
