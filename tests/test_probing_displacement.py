@@ -171,3 +171,29 @@ def test_probes_moved_inward_leave_more_freedom():
         g.append(displacement_polytope(ps, EPS).gamma)
     assert all(a <= b * (1 + 1e-12) for a, b in zip(g, g[1:]))
     assert g[0] < g[2]
+
+
+def test_gamma_exact_in_sympy():
+    """Gamma(S) by exact vertex enumeration (sympy, radius sqrt 5) equals the floating-point value."""
+    import itertools
+
+    import sympy as sp
+
+    P = Polygon([[0, 0], [4, 0], [4, 2], [0, 2]])
+    pts = [(sp.Rational(1, 2), 0), (sp.Rational(7, 2), 0), (4, sp.Rational(1, 4)), (4, sp.Rational(3, 2)),
+           (sp.Rational(5, 2), 2), (0, sp.Rational(3, 4))]
+    nrm = [(0, -1), (0, -1), (1, 0), (1, 0), (0, 1), (-1, 0)]
+    c, r, b = (2, 1), sp.sqrt(5), sp.Rational(1, 50)
+    rows = [sp.Matrix([[nx, ny, ((px - c[0]) * ny - (py - c[1]) * nx) / r]]) for (px, py), (nx, ny) in zip(pts, nrm)]
+    best = sp.Integer(0)
+    for tri in itertools.combinations(range(len(rows)), 3):
+        M = sp.Matrix.vstack(*[rows[i] for i in tri])
+        if M.det() == 0:
+            continue
+        for signs in itertools.product([-1, 1], repeat=3):
+            u = M.LUsolve(sp.Matrix(signs) * b)
+            if all(sp.simplify(abs((row * u)[0]) - b) <= 0 for row in rows):
+                best = sp.Max(best, sp.nsimplify(sp.simplify(u.dot(u))))
+    pr = ProbeSet.from_arrays(np.array(pts, float), np.array(nrm, float), P.centroid, P.radius)
+    g = displacement_polytope(pr, float(b) / 2).gamma
+    assert float(sp.sqrt(best)) == pytest.approx(g, rel=1e-12)

@@ -119,3 +119,15 @@ def test_end_probes_do_not_contain_the_best_k_placement_on_a_quadrilateral():
     e5 = best_subset_exhaustive(initial_probes(T, 0.02).probes, EPS, 5)
     g5 = best_subset_exhaustive(grid_probes(T, 0.02, 6), EPS, 5)
     assert g5.gamma < 0.9 * e5.gamma
+
+
+@given(convex_polygons(min_n=3, max_n=5))
+@settings(max_examples=10)
+def test_milp_equals_exhaustive_minimum(P):
+    pr = initial_probes(P, 0.01 * P.size).probes
+    S = displacement_polytope(pr, EPS)
+    if not S.bounded:
+        return
+    prob = CoverProblem(pr, EPS, 1.01 * S.gamma)
+    milp, _ = exact_milp(prob)
+    assert milp.optimal and milp.count == exhaustive_minimum(pr, EPS, prob.target).count

@@ -163,7 +163,8 @@ def initial_probes(polygon: Polygon, sigma: float, approach=0.0, norm="2", strip
             continue
         a = min(need[i] / L[i], 0.5)
         if 1 - 2 * a <= REL_TOL:
-            ei.append(i), fr.append(0.5)
+            ei.append(i)
+            fr.append(0.5)
         else:
             ei += [i, i]
             fr += [a, 1 - a]
@@ -240,7 +241,11 @@ def scanning_array(polygon: Polygon, sigma: float, direction: float, n_beams: in
             dropped.append({"beam": b, "offset": float(off), "reason": "sigma-strip crosses a vertex"})
             continue
         for p, d, e in cand:
-            pts.append(p), dirs.append(d), ns.append(nrm[e]), eis.append(e), grp.append(b)
+            pts.append(p)
+            dirs.append(d)
+            ns.append(nrm[e])
+            eis.append(e)
+            grp.append(b)
             es.append([V[e], V[(e + 1) % len(V)]])
     if not pts:
         return ProbeSet(np.zeros((0, 2)), np.zeros((0, 2)), np.zeros((0, 2)), np.zeros((0, 2, 2)), [],
@@ -324,7 +329,8 @@ def grid_probes(polygon: Polygon, sigma: float, per_edge: int, norm="2") -> Prob
             continue
         a = w / L[i]
         for t in np.linspace(a, 1 - a, per_edge):
-            ei.append(i), fr.append(t)
+            ei.append(i)
+            fr.append(t)
     return probes_on_edges(polygon, np.array(ei, int), np.array(fr))
 
 

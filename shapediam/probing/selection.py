@@ -14,8 +14,12 @@ direction. Every returned set is re-checked with the exact ``Gamma``.
 Methods
 -------
 * :func:`bronnimann_goodrich` -- iterative reweighting with epsilon-nets [2]_:
-  draw a weighted sample of the guessed size ``c``, verify, and double the
-  weights of the violated range; grow ``c`` after ``4 c ln(n / c)`` failures.
+  draw a weighted sample of the guessed size ``c`` (the net is a random
+  sample, not Matousek's deterministic construction), verify it exactly, and
+  double the weights of the violated range -- on every failure, where [2]_
+  doubles only light ranges and treats a heavy one as a failed net; grow
+  ``c`` after ``4 c ln(n / c) + 4`` failed rounds; finally drop redundant
+  probes.
   Ranges are on probes (both half-spaces of a probe together) unless
   ``paired=False``, which treats the 2k half-spaces as unrelated elements
   as in the original algorithm (Section 7's remark).
@@ -462,7 +466,9 @@ def _solve_cover(problem: CoverProblem, directions, integer: bool, time_limit: f
             prob.solve(solver=cp.HIGHS, **opts)
     except cp.error.SolverError as exc:
         raise SolverError(f"HiGHS failed: {exc}") from None
-    if prob.status not in ("optimal", "optimal_inaccurate"):
+    # Only a proven optimum is usable: a time-limited incumbent is neither a
+    # valid lower bound nor a certified minimum.
+    if prob.status != "optimal":
         return None, None
     return np.asarray(x.value, float), float(prob.value)
 
