@@ -520,12 +520,32 @@ def minimal_polygons(part, all_solutions: bool = False, method: str = "mitm",
     if seg.n < 3:  # a parallelogram's (Phi, t): two orientations cannot close one-sided
         res = MinimalResult(False, (), method, True)
         return MinimalPolygons(False, (), res)
-    res = closing_signs(seg, method, all_solutions, time_limit)
+    res = None
+    if not all_solutions and not isinstance(part, DiameterFunction) and P.n_parallel_pairs == 0:
+        # a part without parallel edges is itself minimal: read its signs off its edges (checked)
+        own = _own_signs(seg, P)
+        if own is not None and _check(seg, own):
+            res = MinimalResult(True, (own,), method, True, 0, {"shortcut": "the part itself"})
+    if res is None:
+        res = closing_signs(seg, method, all_solutions, time_limit)
     polys = tuple(polygon_from_signs(seg, s) for s in res.solutions)
     for q in polys:
         if not is_minimal_polygon(q, d):
             raise SolverError("a minimal polygon failed the Theorem 2 check against d")
     return MinimalPolygons(res.exists, polys, res)
+
+
+def _own_signs(seg: Segments, P: Polygon):
+    """The sign of each orientation vector along the polygon's own edge there."""
+    E = P.edges
+    out = []
+    for v in seg.array:
+        cr = np.abs(E[:, 0] * v[1] - E[:, 1] * v[0]) / (P.edge_lengths * np.hypot(*v))
+        k = int(np.argmin(cr))
+        if cr[k] > 1e3 * ANGLE_TOL:
+            return None
+        out.append(1 if float(E[k] @ v) > 0 else -1)
+    return tuple(out)
 
 
 def minimal_from_segments(segments: Segments, method: str = "mitm", all_solutions: bool = False,

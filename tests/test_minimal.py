@@ -58,6 +58,7 @@ def test_a_polygon_without_parallel_edges_is_found_among_its_minimal_polygons(P)
         assert any(are_congruent(P, Q) and abs(Q.area - P.area) <= 1e-9 * P.size**2 for Q in r.polygons)
         for Q in r.polygons:
             assert is_minimal_polygon(Q, d) and pieces_agree(Q, d)
+            assert Q.n == d.m + d.k  # Lemma 1 with p = 0
 
 
 @given(convex_polygons(min_n=4, max_n=10))
@@ -169,3 +170,10 @@ def test_segments_with_parallel_members_line_up():
     res, arrs = minimal_from_segments(seg)
     assert res.exists and is_convex_arrangement(seg, arrs[0])
     assert not minimal_from_segments(Segments([(1, 0), (2, 0), (3, 0)]))[0].exists  # all parallel
+
+
+def test_a_part_without_parallel_edges_answers_at_once_even_when_large():
+    P = Polygon.regular(301, phase=0.01)  # Z = 301: no search could enumerate this
+    r = minimal_polygons(P)
+    assert r.exists and r.result.info.get("shortcut") and is_minimal_polygon(r.polygons[0], diameter_function(P))
+    assert are_congruent(r.polygons[0], P)
