@@ -19,6 +19,7 @@ Implements the problem statement of Rao & Goldberg, Section 3.3.
 from __future__ import annotations
 
 import math
+import time
 
 import numpy as np
 
@@ -50,7 +51,8 @@ def consistent_sets(diams, eps: float, tol: float) -> list[frozenset]:
 
 
 class _Exhaustive:
-    def __init__(self, parts, eps):
+    def __init__(self, parts, eps, deadline=None):
+        self.deadline = deadline
         self.parts = normalize_parts(parts)
         self.T = [transfer_function(p.polygon) for p in self.parts]
         self.eps = float(eps)
@@ -83,6 +85,10 @@ class _Exhaustive:
     def feasible(self, hyps, k: int) -> bool:
         """Can ``k`` more grasps identify the part from hypothesis set ``hyps``?"""
         self.calls += 1
+        if self.deadline is not None and self.calls % 64 == 0 and time.perf_counter() > self.deadline:
+            from .optimal import PlanningTimeout
+
+            raise PlanningTimeout("exhaustive search: time limit exceeded")
         if len({p for p, _ in hyps}) == 1:
             return True
         if k == 0:
@@ -94,13 +100,14 @@ class _Exhaustive:
         return False
 
 
-def exhaustive_length(parts, eps, max_grasps: int = 4) -> int | None:
+def exhaustive_length(parts, eps, max_grasps: int = 4, time_limit: float | None = None) -> int | None:
     """The fewest grasps (first included) of any plan, or None beyond ``max_grasps``.
 
     The first grasp meets the part at any orientation, so it leaves every
-    stable orientation of every part possible.
+    stable orientation of every part possible. ``time_limit`` (seconds)
+    raises :class:`~shapediam.planning.optimal.PlanningTimeout`.
     """
-    ex = _Exhaustive(parts, eps)
+    ex = _Exhaustive(parts, eps, None if time_limit is None else time.perf_counter() + float(time_limit))
     if len(ex.T) == 1:
         return 0
     start = ex._canon([(k, float(z)) for k, T in enumerate(ex.T) for z in T.fixed_points])

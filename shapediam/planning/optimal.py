@@ -47,7 +47,7 @@ from ..errors import ShapediamError
 from ..plan import GraspNode, Leaf, Plan
 from .hypotheses import HypothesisSpace
 
-__all__ = ["plan", "OptimalSolver", "PlanningTimeout", "optimal_length"]
+__all__ = ["plan", "OptimalSolver", "PlanningTimeout", "optimal_length", "plan_with_states"]
 
 
 class PlanningTimeout(ShapediamError):
@@ -195,6 +195,23 @@ class OptimalSolver:
         return node
 
 
+    def state_tree(self, key: tuple) -> dict:
+        """The solved subtree as nested dicts carrying each node's hypothesis set.
+
+        ``{"hypotheses": [ids], "grasp": x or None, "branches": [{"diameter", "node"}]}``;
+        the ids index the :class:`HypothesisSpace` (its vertices of the graph of
+        stable diameters).
+        """
+        sp = self.space
+        cost, ch = self.exact[key]
+        out = {"hypotheses": list(key), "cost": cost, "grasp": None, "branches": []}
+        if ch is not None:
+            out["grasp"] = float(ch.x)
+            out["branches"] = [{"diameter": float(lab), "node": self.state_tree(ch.children[w])}
+                               for lab, w in sp.labels(ch.children, ch.valleys)]
+        return out
+
+
 def _root(space: HypothesisSpace, solver: OptimalSolver):
     if space.is_resolved(np.arange(space.n)):
         # one part (or only inseparable ones): nothing to measure
@@ -259,3 +276,21 @@ def plan(parts, eps, *, max_grasps: int | None = None, time_limit: float | None 
 def optimal_length(parts, eps, **options) -> int:
     """Length of the optimal plan (grasps in the worst case, first included)."""
     return plan(parts, eps, **options).length
+
+
+def plan_with_states(parts, eps, **options) -> tuple[Plan, dict, HypothesisSpace]:
+    """The optimal plan, and the same tree with each node's hypothesis set.
+
+    The root of the returned dict is the first grasp (all stable orientations
+    possible after it); see :meth:`OptimalSolver.state_tree`.
+    """
+    sp = HypothesisSpace(parts, eps)
+    p = plan(parts, eps, space=sp, **options)
+    solver = OptimalSolver(sp, max_grasps=options.get("max_grasps"))
+    windows, valleys = sp.outcomes(np.arange(sp.n))
+    for w in windows:
+        solver.solve(w, solver.max_grasps)
+    tree = {"hypotheses": list(range(sp.n)), "grasp": 0.0, "cost": p.length,
+            "branches": [{"diameter": float(lab), "node": solver.state_tree(windows[w])}
+                         for lab, w in sp.labels(windows, valleys)]}
+    return p, tree, sp
