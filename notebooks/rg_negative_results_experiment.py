@@ -64,3 +64,19 @@ ax.legend(loc="upper center", ncol=2, fontsize=7)
 ax.set_title("minimal polygons per part (distribution)")
 save_figure(fig, "rg_negative_results_experiment")
 table
+
+# %% [markdown]
+# ## Theorem 5 in floating point
+#
+# Lemma 4's segments (1, a_i) with a_i near 2^n are almost parallel: their
+# orientations differ by about |a_i - a_j| / a_i^2. Theorem 5's reduction to a
+# diameter function is exact in the paper; with floats and ANGLE_TOL it can
+# only be carried out for small numbers. When it can, the float MPFD answer
+# equals the exact MPFS one.
+
+# %%
+from paper_repro.exp_negative import theorem5_in_floats
+
+t5 = theorem5_in_floats(per=4 if fast_mode() else 10)
+save_table(t5, "rg_theorem5_in_floats")
+t5

@@ -23,7 +23,7 @@ from shapediam import Polygon
 from shapediam.errors import DegenerateGeometryError
 from shapediam.minimal import are_congruent, minimal_polygons, problem_from_polygon
 
-__all__ = ["random_polygon", "random_lattice_polygon", "analyse", "run"]
+__all__ = ["random_polygon", "random_lattice_polygon", "analyse", "run", "theorem5_in_floats"]
 
 
 def random_polygon(rng, n: int) -> Polygon:
@@ -84,6 +84,38 @@ def run(quick: bool = False, seed: int = 1993) -> dict:
         records[f"lattice N={N}"] = recs
         rows.append(_summarise(f"lattice N={N}", recs))
     return {"rows": rows, "records": records}
+
+
+def theorem5_in_floats(sizes=(10, 14, 18, 22), per: int = 10) -> list:
+    """Can Theorem 5's diameter function be carried in floating point?
+
+    Lemma 4's segments ``(1, a_i)`` with ``a_i`` near ``2^n`` point within about
+    ``|a_i - a_j| / a_i^2`` of each other. For each size, ``per`` yes and ``per``
+    no instances: how many reduce to a float d at all (orientations more than
+    ANGLE_TOL apart), and whether the float MPFD answer then equals the exact one.
+    """
+    from shapediam.errors import InvalidInputError
+    from shapediam.reductions import equalset_to_mpfs, hard_equalset_instance, mpfs_to_mpfd, solve_mpfd
+
+    rows = []
+    for n in sizes:
+        for yes in (True, False):
+            ok = agree = 0
+            gap = math.inf
+            for seed in range(per):
+                a, _ = hard_equalset_instance(n, yes, seed=100 * n + seed)
+                seg = equalset_to_mpfs(a)
+                V = seg.array
+                gap = min(gap, float(np.min(np.diff(np.sort(np.arctan2(V[:, 1], V[:, 0]))))))
+                try:
+                    d = mpfs_to_mpfd(seg)
+                except InvalidInputError:
+                    continue
+                ok += 1
+                agree += (solve_mpfd(d) is not None) == yes
+            rows.append({"n": n, "instance": "yes" if yes else "no", "instances": per, "representable": ok,
+                         "float_MPFD_agrees": agree, "smallest_orientation_gap": gap})
+    return rows
 
 
 if __name__ == "__main__":  # pragma: no cover

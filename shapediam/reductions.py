@@ -44,6 +44,7 @@ from .diameter import DiameterFunction
 from .errors import InvalidInputError
 from .minimal import closing_signs, minimal_polygons
 from .polygon import Polygon
+from .tolerance import ANGLE_TOL
 from .segments import Arrangement, Segments, arrange, convexify, is_convex_arrangement, is_simple_arrangement
 
 __all__ = [
@@ -381,6 +382,14 @@ def mpfs_to_mpfd(seg: Segments) -> DiameterFunction:
     V = seg.array
     phi = np.remainder(np.arctan2(V[:, 1], V[:, 0]), math.pi)
     t = np.hypot(V[:, 0], V[:, 1])
+    srt = np.sort(phi)
+    gaps = np.diff(np.append(srt, srt[0] + math.pi))
+    if np.min(gaps) <= ANGLE_TOL:
+        # Lemma 4's (1, a_i) with large a_i point within ~|a_i - a_j| / a_i^2 of
+        # each other: a float diameter function cannot tell them apart
+        raise InvalidInputError(
+            f"MPFS -> MPFD: two segment orientations differ by {np.min(gaps):.3g} rad, below ANGLE_TOL "
+            f"({ANGLE_TOL:g}); a floating-point diameter function cannot represent this instance")
     return diameter_from_phi_t(phi, t)
 
 

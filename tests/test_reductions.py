@@ -224,3 +224,24 @@ def test_bad_instances_are_rejected():
         solve_mpfs(Segments([(1, 0), (2, 0), (0, 1)]))
     with pytest.raises(InvalidInputError):
         pfs_certificate_from_partition([1, 2, 3], {0})
+
+
+def test_theorem5_in_floats_needs_small_numbers():
+    from shapediam.reductions import hard_equalset_instance
+
+    a, _ = hard_equalset_instance(12, True, seed=1)
+    assert solve_mpfd(mpfs_to_mpfd(equalset_to_mpfs(a))) is not None
+    a, _ = hard_equalset_instance(22, True, seed=1)  # orientations ~1e-12 apart
+    with pytest.raises(InvalidInputError, match="ANGLE_TOL"):
+        mpfs_to_mpfd(equalset_to_mpfs(a))
+    assert solve_mpfs(equalset_to_mpfs(a)) is not None  # the exact MPFS side still decides it
+
+
+def test_hard_instances_have_the_planted_answer():
+    from shapediam.reductions import hard_equalset_instance
+
+    for n in (6, 10, 16):
+        a, S = hard_equalset_instance(n, True, seed=n)
+        assert is_equalset_instance(a) and is_equi_partition(a, S) and min(a) > 0
+        b, none = hard_equalset_instance(n, False, seed=n)
+        assert none is None and is_equalset_instance(b) and solve_equalset_partition(b) is None
