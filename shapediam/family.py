@@ -411,8 +411,9 @@ class Theorem3Construction:
     proof_vertices : (k, 2) float or None
         P' in the proof's vertex order A, E', B*', ..., B', F', C, G', D', ...,
         D*', H' (paper case only). Under the proof's WLOG ordering the turn
-        at E' (from AB* to the new edge parallel to DC) is clockwise, so this
-        order is never convex and the repair is always needed.
+        at E' (from AB* to the new edge parallel to DC) is clockwise, and so
+        is the one at F': while E' is inside AB* or F' inside CB this order is
+        never convex and the repair is always needed.
     """
 
     polygon: Polygon | None
@@ -460,7 +461,15 @@ def theorem3_construction(polygon, f1: float = 0.5, f2: float = 0.5) -> Theorem3
     non-negative. The proof's WLOG ordering is the case where CB and AB* do;
     otherwise one of the three other pairs does ("treated similarly"). The
     proof says F', E' can be arbitrary; the compensating lengths can exceed
-    the edges they are cut from, in which case ``feasible`` is False.
+    the edges they are cut from, in which case ``feasible`` is False. Small
+    cuts are always feasible, so the construction does give infinitely many
+    polygons -- unless the four edges are two parallel pairs (``changed``).
+
+    Examples
+    --------
+    >>> c = theorem3_construction(Polygon([[0, 0], [4, 0], [1, 3]]), 0.5)
+    >>> c.case, c.feasible, c.polygon.n
+    ('shared', True, 6)
     """
     P = polygon if isinstance(polygon, Polygon) else Polygon(polygon)
     fam = PolygonFamily.from_polygon(P)  # raises for parallelograms
