@@ -151,6 +151,15 @@ class _Builder:
         tab = self.lib.migrate_table(vs, mids)
         return bps, mids, tab
 
+    def _splits_all(self, tab) -> tuple[np.ndarray, np.ndarray]:
+        """Per atom (column of ``tab``): does it split the set, and its smallest cut gap."""
+        D = np.sort(self.lib.diameters[tab], axis=0)
+        G = np.diff(D, axis=0)
+        big = G > self.thr
+        ok = big.any(axis=0)
+        gap = np.where(big, G, np.inf).min(axis=0) if len(G) else np.zeros(tab.shape[1])
+        return ok, np.where(ok, gap, 0.0)
+
     def _splits(self, tab_col) -> tuple[bool, float]:
         d = self.lib.diameters[np.unique(tab_col)]
         srt = np.sort(d)
@@ -218,12 +227,10 @@ class _Builder:
 
     def _choose_package(self, vs, bps, mids, tab, edge, path):
         cands_edge, cands_all = [], []
-        for k in range(len(mids)):
-            ok, gap = self._splits(tab[:, k])
-            if not ok:
-                continue
+        ok_all, gap_all = self._splits_all(tab)
+        for k in np.flatnonzero(ok_all):
             a, b = _atom_interval(bps, k) if len(bps) else (0.0, PI)
-            c = angles.Candidate(a, b, gap, k)
+            c = angles.Candidate(a, b, float(gap_all[k]), k)
             cands_all.append(c)
             if edge is not None and mids[k] in edge[2]:
                 cands_edge.append(c)
@@ -265,6 +272,7 @@ class _Builder:
                 continue
             Sl = sorted(S)
             bps, mids, tab = self._atoms(Sl)
+            ok_all, _ = self._splits_all(tab)
             for k in range(len(mids)):
                 a, b = _atom_interval(bps, k) if len(bps) else (0.0, PI)
                 cand = angles.Candidate(a, b, 0.0)
@@ -272,7 +280,7 @@ class _Builder:
                     continue
                 nxt = frozenset(int(t) for t in tab[:, k])
                 f = first if first is not None else (cand.x, cand.width / 2, "groups")
-                if self._splits(tab[:, k])[0]:
+                if ok_all[k]:
                     return f
                 if nxt in seen:
                     continue
