@@ -56,3 +56,41 @@ fig.suptitle("Polygons with the diameter function of a triangle (top) and of a q
 save_figure(fig, "rg_fig04_family_hexagons_octagons")
 save_table(rows, "rg_fig04_family_summary")
 rows
+
+# %% [markdown]
+# The quadrilateral's family in its two null-space coordinates `y` (`a = t/2 + N y`):
+# a convex polygon (the polytope of dimension |Phi| - 2 = 2). Its vertices are
+# the extreme members; those with every `a_j` in `{0, t_j}` are the minimal
+# polygons (here the quadrilateral and its point reflection). The sampled
+# members drawn above are marked.
+
+# %%
+fam = PolygonFamily.from_polygon(quad)
+N = fam.null_basis
+E = fam.extreme_params()
+Ey = (E - fam.centre) @ N
+order = np.argsort(np.arctan2(Ey[:, 1], Ey[:, 0]))
+S = fam.sample_params(400, seed=11)
+Sy = (S - fam.centre) @ N
+mins = {tuple(np.round(m, 9)) for m in fam.minimal_params()}
+fig, axes = figure(1, len(E) + 1, figsize=(2.3 * (len(E) + 1), 2.6),
+                   gridspec_kw={"width_ratios": [1.6] + [1] * len(E)})
+ax = axes[0]
+ring = Ey[np.append(order, order[0])]
+ax.fill(ring[:, 0], ring[:, 1], color="0.92", ec="k")
+ax.plot(Sy[:, 0], Sy[:, 1], ".", ms=2, color=COLORS[0], label="uniform members")
+ax.plot(0, 0, "s", color=COLORS[1], label="centrally symmetric")
+for k, i in enumerate(order):
+    ax.annotate(f"v{k}", Ey[i], xytext=(3, 3), textcoords="offset points")
+ax.set_aspect("equal")
+ax.set_title("polytope: members (dots), centre (square)", fontsize=8)
+for k, i in enumerate(order):
+    Q = fam.member(E[i])
+    v = np.vstack([Q.vertices, Q.vertices[:1]]) - Q.centroid
+    minimal = tuple(np.round(E[i], 9)) in mins
+    axes[k + 1].fill(v[:, 0], v[:, 1], color=COLORS[2] if minimal else "0.85", alpha=0.6, ec="k")
+    axes[k + 1].set_aspect("equal")
+    axes[k + 1].set_xticks([])
+    axes[k + 1].set_yticks([])
+    axes[k + 1].set_title(f"v{k}: {Q.n} edges" + (" (minimal)" if minimal else ""))
+save_figure(fig, "rg_fig04_quadrilateral_polytope")
