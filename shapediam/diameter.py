@@ -55,10 +55,14 @@ class DiameterFunction:
 
     Notes
     -----
-    Minima, kinks and maxima are classified from one-sided slopes at the
-    transitions; a one-sided slope of exactly zero is a sinusoid's crest, so
-    the function falls away on that side (a right angle in the polygon gives
-    such a kink). All arrays are read-only.
+    Minima, kinks and maxima are classified from the position of each
+    piece's crest (where ``phi + alpha_j = 0``) relative to the transitions,
+    with ANGLE_TOL: a transition is a minimum when the piece before it falls
+    into it and the piece after it rises out of it by more than ANGLE_TOL of
+    angle. A crest at (or within ANGLE_TOL of) a transition is not a local
+    maximum there and the function falls away on that side (a right angle in
+    the polygon gives such a kink). Interior maxima use the same rule, so
+    minima and maxima alternate. All arrays are read-only.
     """
 
     def __init__(self, transitions, l, alpha, perimeters=None, polygon: Polygon | None = None):
