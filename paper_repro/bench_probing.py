@@ -34,6 +34,7 @@ from shapediam.probing.selection import (
 
 MILP_MAX_EDGES = 128
 MILP_TIME = 60.0
+MILP_TIME_LARGE = 15.0
 
 
 def valtr_polygon(n: int, seed) -> Polygon:
@@ -65,7 +66,7 @@ def ellipse_polygon(n: int, seed, aspect: float = 4.0) -> Polygon:
 FAMILIES = {"valtr": valtr_polygon, "ellipse": ellipse_polygon}
 
 
-def instance(family: str, n: int, seed: int, slack: float, milp: bool) -> dict:
+def instance(family: str, n: int, seed: int, slack: float, milp: float) -> dict:
     P = FAMILIES[family](n, seed)
     sigma = 0.05 * float(np.median(P.edge_lengths))
     eps = sigma / 50
@@ -88,25 +89,33 @@ def instance(family: str, n: int, seed: int, slack: float, milp: bool) -> dict:
     t_bg, bg = best_time(lambda: bronnimann_goodrich(prob, seed=seed), repeat=2)
     t_gr, gr = best_time(lambda: greedy_deepest_cut(prob), repeat=2)
     t_un, un = best_time(lambda: bronnimann_goodrich(prob, seed=seed, paired=False), repeat=1)
+    # BG's own schedule: double the guess c after each unsuccessful phase.
+    t_b2, b2 = best_time(lambda: bronnimann_goodrich(prob, seed=seed, growth=2.0), repeat=1)
     row.update({"t_bg": t_bg, "t_greedy": t_gr, "t_bg_unpaired": t_un,
-                "bg": bg.count, "bg_raw": bg.raw_count, "greedy": gr.count, "greedy_raw": gr.raw_count,
+                "t_bg_doubling": t_b2, "bg": bg.count, "bg_raw": bg.raw_count, "bg_doubling": b2.count,
+                "bg_doubling_raw": b2.raw_count, "greedy": gr.count, "greedy_raw": gr.raw_count,
                 "unpaired_probes": un.count, "unpaired_halfspaces": un.info.get("halfspaces"),
                 "q_bg": recheck(bg), "q_greedy": recheck(gr), "q_unpaired": recheck(un)})
-    assert bg.feasible and gr.feasible and un.feasible
+    assert bg.feasible and gr.feasible and un.feasible and b2.feasible
     opt, dirs, t_milp = None, None, math.nan
+    milp_lb = 0
     if milp:
         t0 = time.perf_counter()
-        m, dirs = exact_milp(prob, time_limit=MILP_TIME)
+        m, dirs = exact_milp(prob, time_limit=milp)
         t_milp = time.perf_counter() - t0
         if m.optimal:
             opt = m.count
+        else:
+            # The MILP optimum over the ranges generated so far still bounds the count from below.
+            milp_lb = int(m.info.get("lower_bound", 0))
     t0 = time.perf_counter()
     lp, lb = lp_lower_bound(prob, dirs, n_directions=64)
+    lb = max(lb, milp_lb)
     row.update({"t_milp": t_milp, "t_lp": time.perf_counter() - t0, "opt": opt if opt is not None else "",
                 "lp": lp, "lb": lb})
     ref = opt if opt is not None else lb
     row.update({"ref": "opt" if opt is not None else "lb", "bg_ratio": bg.count / ref,
-                "greedy_ratio": gr.count / ref, "unpaired_ratio": un.count / ref})
+                "greedy_ratio": gr.count / ref, "bg_doubling_ratio": b2.count / ref, "unpaired_ratio": un.count / ref})
     return row
 
 
@@ -118,7 +127,9 @@ def main(quick: bool = False) -> dict:
         for family in FAMILIES:
             for slack in (0.0, 0.01, 0.1):
                 for s in seeds:
-                    r = instance(family, n, s, slack, milp=n <= MILP_MAX_EDGES)
+                    # Every small instance gets the exact MILP; large ones one seed at slack 0.01, shorter.
+                    milp = MILP_TIME if n <= MILP_MAX_EDGES else (MILP_TIME_LARGE if s == 0 and slack == 0.01 else 0)
+                    r = instance(family, n, s, slack, milp=milp)
                     rows.append(r)
                     print(f"  {family} n={n} seed={s} slack={slack}: bg={r['bg']} greedy={r['greedy']} "
                           f"unpaired={r['unpaired_probes']} opt={r['opt']} lb={r['lb']} t_bg={r['t_bg']:.3g}s "
@@ -132,11 +143,15 @@ def main(quick: bool = False) -> dict:
         "slope_bg_total": loglog_slope(ns, [r["t_setup"] + r["t_bg"] for r in big]),
         "slope_bg_selection_only": loglog_slope(ns, [r["t_bg"] for r in big]),
         "slope_greedy_selection_only": loglog_slope(ns, [r["t_greedy"] for r in big]),
+        "slope_bg_doubling_selection_only": loglog_slope(ns, [r["t_bg_doubling"] for r in big]),
         "slope_setup": loglog_slope(ns, [r["t_setup"] for r in big]),
         "slope_n_log2n_reference": loglog_slope(ns, [n * math.log(n) ** 2 for n in ns]),
         "instances_with_optimum": len(with_opt),
         "max_bg_over_opt": max(r["bg_ratio"] for r in with_opt),
         "max_greedy_over_opt": max(r["greedy_ratio"] for r in with_opt),
+        "max_bg_doubling_over_opt": max(r["bg_doubling_ratio"] for r in with_opt),
+        "max_bg_doubling_raw_over_opt": max(r["bg_doubling_raw"] / r["opt"] for r in with_opt),
+        "max_bg_raw_over_opt": max(r["bg_raw"] / r["opt"] for r in with_opt),
         "max_unpaired_over_opt": max(r["unpaired_ratio"] for r in with_opt),
         "mean_bg_over_opt": float(np.mean([r["bg_ratio"] for r in with_opt])),
         "bg_within_2x_of_opt_everywhere": all(r["bg_ratio"] <= 2 for r in with_opt),
@@ -148,6 +163,8 @@ def main(quick: bool = False) -> dict:
         "largest_total_seconds_bg": t_largest,
         "largest_under_10s": t_largest < 10.0,
         "max_milp_seconds": max(r["t_milp"] for r in rows if not math.isnan(r["t_milp"])),
+        "largest_n_with_optimum": max(r["n"] for r in with_opt),
+        "milp_attempts_unfinished": sum(1 for r in rows if not math.isnan(r["t_milp"]) and r["ref"] != "opt"),
         "median_milp_over_bg_time": float(np.median([r["t_milp"] / r["t_bg"] for r in with_opt])),
         "max_opt_count": max(r["opt"] for r in with_opt),
         "max_bg_count": max(r["bg"] for r in rows),
@@ -159,7 +176,9 @@ def main(quick: bool = False) -> dict:
         "initial set; t_bg / t_greedy / t_bg_unpaired = selection time; bg, greedy = probes chosen (after "
         "pruning; *_raw before); unpaired_* = Bronnimann-Goodrich on the 2k half-spaces as unrelated elements; "
         "q_* = exact Gamma of the chosen set over Gamma of the initial set; opt = MILP optimum (blank: not "
-        "computed or not finished); lp, lb = LP relaxation and its integer bound; *_ratio = count / (opt or lb).")
+        "computed or not finished: the MILP runs on every instance up to 128 edges for 60 s, and beyond on seed 0 at "
+        "slack 0.01 for 15 s); lp, lb = LP relaxation and the integer bound (with the unfinished MILP's bound over "
+        "the ranges it generated, when larger); *_ratio = count / (opt or lb).")
     write_results("bench_probing", rows, summary, notes)
     return summary
 
