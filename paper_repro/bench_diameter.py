@@ -134,6 +134,51 @@ def main(quick: bool = False) -> dict:
         "`t_exact_s` excludes building the Polygon (the hull), which is timed separately. "
         "`samples_vs_exact_max_rel` checks that both methods compute the same function at the sampled angles.")
     write_results("bench_diameter", rows, summary, notes)
+    summary["appendix_a"] = appendix_a_accuracy(quick)
+    return summary
+
+
+def appendix_a_accuracy(quick: bool = False) -> dict:
+    """Rebuilding d from (Phi, t): Appendix A's linear system vs the zonogon.
+
+    Both give Theorem 2's unique d; the linear system's condition number grows
+    like Z^2 (4/pi^2 Z^2 for evenly spread transitions), so its error does too,
+    while the zonogon's d is accurate to rounding. Errors are against the
+    original polygon's exact d at 4096 random angles, relative to its size.
+    """
+    from shapediam.reconstruction import appendix_a_system, diameter_from_phi_t, phi_t_from_diameter
+
+    sizes = [11, 101, 1001] if quick else [11, 101, 1001, 10**4 + 1, 10**5 + 1]
+    x = np.random.default_rng(0).uniform(0, math.pi, 4096)
+    rows = []
+    for i, n in enumerate(sizes):
+        P = Polygon(smooth_convex_polygon(n, seed=200 + i))
+        d = diameter_function(P)
+        phi, t = phi_t_from_diameter(d)
+        row = {"Z": len(phi)}
+        if len(phi) <= 1001:
+            A, _, _ = appendix_a_system(phi, t, sparse=False)
+            row["cond(A)"] = float(np.linalg.cond(A))
+            row["cond/Z^2"] = row["cond(A)"] / len(phi) ** 2
+        else:
+            row["cond(A)"] = float("nan")
+            row["cond/Z^2"] = float("nan")
+        for m in ("appendix_a", "zonogon"):
+            tm, dm = best_time(diameter_from_phi_t, phi, t, method=m, repeat=3)
+            row[f"t_{m}_s"] = tm
+            row[f"err_{m}"] = float(np.max(np.abs(dm(x) - d(x))) / P.size)
+        rows.append(row)
+        print(f"[bench_diameter] Appendix A, Z={row['Z']}: err {row['err_appendix_a']:.2e} (linear system) vs "
+              f"{row['err_zonogon']:.2e} (zonogon)", flush=True)
+    summary = {
+        "quick": quick,
+        "err_growth_loglog_slope": loglog_slope([r["Z"] for r in rows], [r["err_appendix_a"] for r in rows]),
+        "max_err_zonogon": max(r["err_zonogon"] for r in rows),
+        "time_loglog_slope_appendix_a_Z>=1e3": loglog_slope([r["Z"] for r in rows if r["Z"] >= 1000],
+                                                            [r["t_appendix_a_s"] for r in rows if r["Z"] >= 1000])
+        if sum(r["Z"] >= 1000 for r in rows) >= 2 else float("nan"),
+    }
+    write_results("bench_diameter_appendix_a", rows, summary, appendix_a_accuracy.__doc__)
     return summary
 
 

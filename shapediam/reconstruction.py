@@ -66,7 +66,7 @@ PI = math.pi
 
 # Systems up to this size are solved densely; larger ones as sparse cyclic
 # tridiagonal systems.
-_DENSE_MAX = 400
+_DENSE_MAX = 64
 
 
 def _as_diameter(x) -> DiameterFunction:
@@ -235,7 +235,7 @@ def appendix_a_system(phi, t, sparse: bool | None = None):
     t : (Z,) float
         Positive perimeters, in the same order as ``phi``.
     sparse : bool, optional
-        Return a ``scipy.sparse`` CSR matrix (default for Z > 400).
+        Return a ``scipy.sparse`` CSR matrix (default for Z > 64).
 
     Returns
     -------
@@ -287,7 +287,7 @@ def appendix_a_system_full_circle(phi, t) -> np.ndarray:
     return A
 
 
-def diameter_from_phi_t(phi, t) -> DiameterFunction:
+def diameter_from_phi_t(phi, t, method: str = "appendix_a") -> DiameterFunction:
     """The unique diameter function with transitions ``phi`` and perimeters ``t``.
 
     Implements the "if" half of Theorem 2 of [1]_ through Appendix A: solve the
@@ -301,12 +301,23 @@ def diameter_from_phi_t(phi, t) -> DiameterFunction:
     perimeters is realised by a polygon (:func:`zonogon_from_phi_t`), so the
     result is always a valid diameter function.
 
+    The system is tridiagonal-cyclic with entries of order ``1/gap``; its
+    condition number grows like ``Z^2`` for evenly spread transitions (about
+    1e9 at Z = 10^5), and the rebuilt function inherits that error.
+    ``method="zonogon"`` instead writes down the pieces of the centrally
+    symmetric polygon of :func:`zonogon_from_phi_t` (its antipodal vectors are
+    partial sums of the edges), accurate to rounding for any Z; both give
+    Theorem 2's unique d, and the benchmark ``paper_repro/bench_diameter.py``
+    compares them.
+
     Parameters
     ----------
     phi : (Z,) float
         Distinct orientations (radians, any order, taken mod pi), ``Z >= 2``.
     t : (Z,) float
         Positive perimeters ``t(phi_j)``, in the same order.
+    method : {"appendix_a", "zonogon"}
+        The linear system of Appendix A (default) or the zonogon.
 
     Returns
     -------
@@ -327,6 +338,19 @@ def diameter_from_phi_t(phi, t) -> DiameterFunction:
     >>> round(d(0.0), 12), round(d(math.pi / 2), 12)
     (1.0, 2.0)
     """
+    if method == "zonogon":
+        # The zonogon with edges h_i = (t_i / 2) e(phi_i), then -h_i: on the
+        # piece after phi_j its jaws touch the vertices after h_0..h_j and
+        # after -h_0..-h_j, so u_j = sum_{i>j} h_i - sum_{i<=j} h_i. No hull
+        # is built, so orientations closer than the hull's collinearity test
+        # still count.
+        phi_s, t_s = _check_phi_t(phi, t)
+        h = (t_s / 2)[:, None] * np.column_stack([np.cos(phi_s), np.sin(phi_s)])
+        u = h.sum(axis=0) - 2 * np.cumsum(h, axis=0)
+        alpha = np.arctan2(u[:, 0], u[:, 1])
+        return DiameterFunction(phi_s, np.hypot(u[:, 0], u[:, 1]), alpha, perimeters=t_s)
+    if method != "appendix_a":
+        raise InvalidInputError(f"method must be 'appendix_a' or 'zonogon', got {method!r}")
     A, rhs, phi = appendix_a_system(phi, t)
     if isinstance(A, np.ndarray):
         dj = np.linalg.solve(A, rhs)

@@ -297,3 +297,27 @@ def test_lemma2_construction_kink_at_zero_as_in_figure():
     assert c.measured["BQ"] == pytest.approx(0.9 + 1.0)  # |BD| + |AC|
     with pytest.raises(InvalidInputError):
         lemma2_construction(P, d.Z)
+
+
+def test_appendix_a_condition_number_grows_like_z_squared():
+    # Evenly spread transitions: cond(A) = (4 / pi^2) Z^2 to within 1%.
+    for n in (101, 201, 401):
+        phi, t = phi_t_from_diameter(diameter_function(Polygon.regular(n, phase=0.1)))
+        A, _, _ = appendix_a_system(phi, t, sparse=False)
+        assert np.linalg.cond(A) / len(phi) ** 2 == pytest.approx(4 / math.pi**2, rel=0.01)
+
+
+def test_zonogon_method_is_accurate_for_many_transitions():
+    n = 20_001
+    a = 2 * math.pi * (np.arange(n) + 0.25 * np.sin(np.arange(n))) / n
+    P = Polygon(np.column_stack([2 * np.cos(a), np.sin(a)]))
+    d = diameter_function(P)
+    phi, t = phi_t_from_diameter(d)
+    dz = diameter_from_phi_t(phi, t, method="zonogon")
+    da = diameter_from_phi_t(phi, t)
+    assert _max_diff(d, dz) <= 10 * REL_TOL * P.size
+    assert pieces_agree(d, dz)
+    # The linear system is still right, to its conditioning (Z^2 eps ~ 1e-7).
+    assert _max_diff(d, da) <= 1e-6 * P.size
+    with pytest.raises(InvalidInputError):
+        diameter_from_phi_t(phi, t, method="guess")
