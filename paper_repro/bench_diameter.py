@@ -178,7 +178,9 @@ def appendix_a_accuracy(quick: bool = False) -> dict:
                                                             [r["t_appendix_a_s"] for r in rows if r["Z"] >= 1000])
         if sum(r["Z"] >= 1000 for r in rows) >= 2 else float("nan"),
     }
-    write_results("bench_diameter_appendix_a", rows, summary, appendix_a_accuracy.__doc__)
+    import inspect
+
+    write_results("bench_diameter_appendix_a", rows, summary, inspect.cleandoc(appendix_a_accuracy.__doc__))
     return summary
 
 
