@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 
 from shapediam import diameter_function, width_bruteforce
 from shapediam.reconstruction import cauchy_integral
-from shapediam.tolerance import REL_TOL
+from shapediam.tolerance import ANGLE_TOL, REL_TOL
 from tests.strategies import convex_polygons
 
 # Dense grid over one period, for the sampled function.
@@ -136,10 +136,14 @@ def test_rigid_motions_far_and_tiny(P, angle, scale, offset):
     x = np.random.default_rng(2).uniform(0, math.pi, 3000)
     assert np.max(np.abs(d(x) - width_bruteforce(Q.vertices, x))) <= 10 * REL_TOL * Q.size
     dP = diameter_function(P)
-    # At 1e6 the rounding of the coordinates (~1e-10) tilts short parallel
-    # edges by more than ANGLE_TOL, so they are no longer parallel: the counts
-    # are only compared where the input keeps its parallelism.
-    if offset == 0 or P.n_parallel_pairs == 0:
+    # Rounding of the coordinates tilts an edge by up to ~eps * max|coord| /
+    # its length; at 1e6 (or for a 1e-3 part drawn at 1e3) that can reach
+    # ANGLE_TOL, and parallel edges stop counting as parallel. The counts
+    # are compared where that tilt stays below ANGLE_TOL / 10 for both parts.
+    def tilt(R):
+        return 4.5e-16 * np.abs(R.vertices).max() / R.edge_lengths.min()
+
+    if max(tilt(P), tilt(Q)) < ANGLE_TOL / 10:
         assert (d.m, d.k, d.Z) == (dP.m, dP.k, dP.Z)
     assert Q.n - Q.n_parallel_pairs == d.m + d.k == d.Z
     assert abs(d.integral() - Q.perimeter) <= 1e-12 * Q.perimeter
