@@ -44,7 +44,9 @@ def run(n_sets: int = 2000, seed: int = 0, factors=(2.0, 1.0), with_optimal: boo
     records : list of dict
         One per (set, factor): ``set, k, eps, factor, n, q, length, correct,
         cause, n_failures`` and, for factor 2, ``optimal_length`` and
-        ``optimal_correct``.
+        ``optimal_correct`` (leaves name one part unless inseparable) and
+        ``optimal_spec_length``, ``optimal_spec_correct`` (the printed DP's
+        leaf rule: stop at sigma-equivalent parts).
     smallest : dict or None
         The smallest ``migration`` counterexample at factor 2: its parts, the
         printed plan, its first failure, and the optimal plan.
@@ -75,6 +77,10 @@ def run(n_sets: int = 2000, seed: int = 0, factors=(2.0, 1.0), with_optimal: boo
                 orep = verify_plan(parts, opt)
                 rec["optimal_length"] = opt.length
                 rec["optimal_correct"] = orep.correct
+                # the same leaf rule as the printed DP (stop at sigma-equivalent parts)
+                ospec = optimal_plan(parts, eps, leaf_rule="spec")
+                rec["optimal_spec_length"] = ospec.length
+                rec["optimal_spec_correct"] = verify_plan(parts, ospec).correct
             records.append(rec)
             if factor == 2.0 and cause == "migration":
                 size = (k, r.graph.n, r.plan.length, i)
@@ -107,6 +113,11 @@ def summarise(records) -> dict:
         out["optimal_longer_than_printed"] = sum(r["optimal_length"] > r["length"] for r in opt)
         out["optimal_longer_than_printed_and_printed_correct"] = sum(
             r["optimal_length"] > r["length"] and r["correct"] for r in opt)
+        out["optimal_spec_plans_verified"] = sum(r["optimal_spec_correct"] for r in opt)
+        out["printed_correct_and_shorter_than_optimal_spec"] = sum(
+            r["correct"] and r["length"] < r["optimal_spec_length"] for r in opt)
+        out["printed_correct_and_longer_than_optimal_spec"] = sum(
+            r["correct"] and r["length"] > r["optimal_spec_length"] for r in opt)
     return out
 
 

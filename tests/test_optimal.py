@@ -131,3 +131,30 @@ def test_time_limit_is_enforced():
     parts = coinciding_parts(16, seed=1)
     with pytest.raises(PlanningTimeout):
         plan(parts, 0.05, time_limit=1e-9)
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_spec_leaf_rule_is_optimal_too_and_never_beaten_by_the_printed_dp(seed):
+    from shapediam.planning.opt_grasp import opt_grasp
+
+    parts = coinciding_parts(3 + seed % 2, seed=170 + seed)
+    eps = (0.05, 0.08)[seed % 2]
+    p = checked(parts, eps, leaf_rule="spec")
+    assert exhaustive_length(parts, eps, max_grasps=p.length, leaf_rule="spec") == p.length
+    strict = checked(parts, eps)
+    assert p.length <= strict.length
+    printed = opt_grasp(parts, eps, factor=2.0).plan
+    if verify_plan(parts, printed).correct:
+        assert printed.length >= p.length
+
+
+def test_spec_leaf_rule_stops_at_sigma_equivalent_parts():
+    # set 176 of the soundness sweep: the printed DP's two-grasp plan ends in a leaf
+    # naming R1 and R3, sigma-equivalent at one pair of orientations; telling them
+    # apart takes a third grasp
+    parts = coinciding_parts(3, seed=176)
+    spec = checked(parts, 0.08, leaf_rule="spec")
+    strict = checked(parts, 0.08)
+    assert spec.length == 2 and strict.length == 3
+    sp = HypothesisSpace(parts, 0.08)
+    assert sp.sigma_equivalent_parts[0, 2] and not sp.inseparable.any()

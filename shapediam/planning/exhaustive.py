@@ -51,13 +51,27 @@ def consistent_sets(diams, eps: float, tol: float) -> list[frozenset]:
 
 
 class _Exhaustive:
-    def __init__(self, parts, eps, deadline=None):
+    def __init__(self, parts, eps, deadline=None, leaf_rule="single"):
         self.deadline = deadline
+        self.leaf_rule = leaf_rule
         self.parts = normalize_parts(parts)
         self.T = [transfer_function(p.polygon) for p in self.parts]
         self.eps = float(eps)
         self.tol = length_tol(max(p.polygon.size for p in self.parts))
         self.calls = 0
+        self.sigma_eq = set()
+        if leaf_rule == "spec":
+            # parts with some confusable pair of stable orientations that no single
+            # grasp separates (graph.py's resolving sets, threshold 2 eps)
+            from ..graph import PartLibrary
+
+            lib = PartLibrary([(p.name, p.polygon) for p in self.parts])
+            for u in range(lib.n):
+                for v in range(lib.n):
+                    a, b = int(lib.part_of[u]), int(lib.part_of[v])
+                    if a < b and abs(lib.diameters[u] - lib.diameters[v]) <= 2 * self.eps \
+                            and not lib.resolving_set(u, v, 2 * self.eps):
+                        self.sigma_eq.add((a, b))
 
     def _canon(self, hyps):
         # identical (part, orientation) pairs are one hypothesis
@@ -89,7 +103,10 @@ class _Exhaustive:
             from .optimal import PlanningTimeout
 
             raise PlanningTimeout("exhaustive search: time limit exceeded")
-        if len({p for p, _ in hyps}) == 1:
+        ps = sorted({p for p, _ in hyps})
+        if len(ps) == 1:
+            return True
+        if self.leaf_rule == "spec" and all((a, b) in self.sigma_eq for i, a in enumerate(ps) for b in ps[i + 1:]):
             return True
         if k == 0:
             return False
@@ -100,15 +117,19 @@ class _Exhaustive:
         return False
 
 
-def exhaustive_length(parts, eps, max_grasps: int = 4, time_limit: float | None = None) -> int | None:
+def exhaustive_length(parts, eps, max_grasps: int = 4, time_limit: float | None = None,
+                      leaf_rule: str = "single") -> int | None:
     """The fewest grasps (first included) of any plan, or None beyond ``max_grasps``.
 
     The first grasp meets the part at any orientation, so it leaves every
     stable orientation of every part possible. ``time_limit`` (seconds)
     raises :class:`~shapediam.planning.optimal.PlanningTimeout`.
+    ``leaf_rule="single"``: every leaf names one part; ``"spec"``: a leaf may
+    name parts that are pairwise sigma-equivalent (spec.md's weakest leaf).
     """
-    ex = _Exhaustive(parts, eps, None if time_limit is None else time.perf_counter() + float(time_limit))
-    if len(ex.T) == 1:
+    ex = _Exhaustive(parts, eps, None if time_limit is None else time.perf_counter() + float(time_limit), leaf_rule)
+    start0 = [(k, 0.0) for k in range(len(ex.T))]
+    if len(ex.T) == 1 or (leaf_rule == "spec" and ex.feasible(start0, 0)):
         return 0
     start = ex._canon([(k, float(z)) for k, T in enumerate(ex.T) for z in T.fixed_points])
     branches = ex._branches(start)

@@ -58,12 +58,14 @@ __all__ = [
     "reading_windows",
     "branch_labels",
     "UNREACHABLE",
+    "LEAF_RULES",
     "random_polygon",
     "coinciding_parts",
 ]
 
 PI = math.pi
 UNREACHABLE = np.iinfo(np.int32).max // 2
+LEAF_RULES = ("separable", "spec")
 
 
 def _ro(a, dtype=None):
@@ -209,6 +211,8 @@ class HypothesisSpace:
     parts : sequence of Part, polygons or vertex lists
     eps : float
         Sensor error bound (> 0).
+    leaf_rule : {"separable", "spec"}
+        When a set of hypotheses needs no further grasp (:attr:`must_separate`).
 
     Attributes
     ----------
@@ -226,7 +230,10 @@ class HypothesisSpace:
         Length tolerance (``REL_TOL`` times the largest part size).
     """
 
-    def __init__(self, parts, eps: float):
+    def __init__(self, parts, eps: float, leaf_rule: str = "separable"):
+        if leaf_rule not in LEAF_RULES:
+            raise InvalidInputError(f"leaf_rule must be one of {LEAF_RULES}, got {leaf_rule!r}")
+        self.leaf_rule = leaf_rule
         eps = float(eps)
         if not math.isfinite(eps) or eps <= 0:
             raise InvalidInputError(f"eps must be a finite number > 0, got {eps}")
@@ -400,20 +407,57 @@ class HypothesisSpace:
         pairs = sorted({(self.names[self.part[i]], self.names[self.part[j]]) for i, j in zip(a, b)})
         return [tuple(sorted(p)) for p in pairs]
 
+    @cached_property
+    def sigma_equivalent_parts(self) -> np.ndarray:
+        """``(k, k)`` bool: parts sigma-equivalent under the reading model (Section 3.2).
+
+        Parts P, Q are when some stable orientations u of P and v of Q have
+        confusable diameters (within ``2 eps``) and no single grasp makes them
+        differ by more than ``2 eps`` (an empty resolving set R((u, v)) at
+        threshold ``2 eps``, 3.4) -- the test spec.md's leaves are judged by.
+        """
+        e2 = 2 * (self.eps + self.tol)
+        D = self.diameter[self.move_table]
+        k = len(self.names)
+        out = np.zeros((k, k), bool)
+        for a in range(self.n):
+            close = np.abs(self.diameter - self.diameter[a]) <= e2
+            never = ~np.any(np.abs(D - D[a][None, :]) > e2, axis=1)
+            for b in np.nonzero(close & never & (self.part != self.part[a]))[0]:
+                out[self.part[a], self.part[b]] = out[self.part[b], self.part[a]] = True
+        out.setflags(write=False)
+        return out
+
+    @cached_property
+    def must_separate(self) -> np.ndarray:
+        """``(n, n)`` bool: hypothesis pairs that may not end in one leaf.
+
+        ``leaf_rule="separable"``: pairs of different parts that some grasp
+        sequence separates (a leaf names several parts only when its
+        hypotheses cannot be told apart). ``leaf_rule="spec"``: pairs of parts
+        that are not sigma-equivalent (the weakest leaves spec.md accepts).
+        """
+        diff = self.part[:, None] != self.part[None, :]
+        if self.leaf_rule == "spec":
+            m = diff & ~self.sigma_equivalent_parts[self.part[:, None], self.part[None, :]]
+        else:
+            m = diff & ~self.inseparable
+        m.setflags(write=False)
+        return m
+
     def is_resolved(self, hyps) -> bool:
-        """True when no further grasp is needed: one part, or only inseparable ones."""
+        """True when no further grasp is needed (see :attr:`must_separate`)."""
         hyps = np.asarray(hyps, np.int64)
         ps = self.part[hyps]
         if np.all(ps == ps[0]):
             return True
-        sub = self.separation_depth[np.ix_(hyps, hyps)]
-        return bool(np.all((sub == 0) | (sub >= UNREACHABLE)))
+        return not bool(np.any(self.must_separate[np.ix_(hyps, hyps)]))
 
     def pair_bound(self, hyps) -> int:
-        """Largest finite separation depth among pairs in ``hyps`` (a lower bound)."""
+        """Largest separation depth among pairs of ``hyps`` that must be separated
+        (a lower bound on the grasps still needed; ``UNREACHABLE`` if impossible)."""
         hyps = np.asarray(hyps, np.int64)
-        sub = self.separation_depth[np.ix_(hyps, hyps)]
-        sub = np.where(sub >= UNREACHABLE, 0, sub)
+        sub = np.where(self.must_separate[np.ix_(hyps, hyps)], self.separation_depth[np.ix_(hyps, hyps)], 0)
         return int(sub.max()) if sub.size else 0
 
     def part_names(self, hyps) -> tuple[str, ...]:

@@ -104,8 +104,8 @@ class OptimalSolver:
             return 0
         hyps = np.asarray(key)
         b = max(1, sp.pair_bound(hyps))
-        insep = sp.inseparable[np.ix_(hyps, hyps)]
-        if not np.any(insep):
+        cross = sp.part[hyps][:, None] != sp.part[hyps][None, :]
+        if np.array_equal(sp.must_separate[np.ix_(hyps, hyps)], cross):
             p = len(set(sp.part[hyps].tolist()))
             b = max(b, math.ceil(math.log(p) / self._logB - 1e-12))
         self.lb[key] = b
@@ -232,7 +232,7 @@ def _root(space: HypothesisSpace, solver: OptimalSolver):
 
 def plan(parts, eps, *, max_grasps: int | None = None, time_limit: float | None = None,
          space: HypothesisSpace | None = None, planner_name: str = "optimal",
-         require_split: bool = False) -> Plan:
+         require_split: bool = False, leaf_rule: str = "separable") -> Plan:
     """The shortest grasp plan (worst case, first grasp included) for ``parts``.
 
     Parameters
@@ -247,6 +247,13 @@ def plan(parts, eps, *, max_grasps: int | None = None, time_limit: float | None 
         Seconds; :class:`PlanningTimeout` when exceeded.
     require_split : bool
         Ablation: forbid grasps that split nothing (then the plan may be longer).
+    leaf_rule : {"separable", "spec"}
+        ``"separable"`` (default): a leaf names several parts only when no
+        grasp sequence can tell its hypotheses apart. ``"spec"``: stop as soon
+        as the parts left are pairwise sigma-equivalent (some pair of their
+        stable orientations no single grasp separates), the weakest leaf
+        spec.md and the verifier accept -- and the leaf rule of the printed
+        OPT_GRASP, so the two are compared on equal terms.
 
     Returns
     -------
@@ -262,11 +269,11 @@ def plan(parts, eps, *, max_grasps: int | None = None, time_limit: float | None 
     continue from. ``tests/test_optimal.py`` checks lengths against
     :mod:`shapediam.planning.exhaustive`.
     """
-    sp = space if space is not None else HypothesisSpace(parts, eps)
+    sp = space if space is not None else HypothesisSpace(parts, eps, leaf_rule=leaf_rule)
     deadline = None if time_limit is None else time.perf_counter() + float(time_limit)
     solver = OptimalSolver(sp, max_grasps=max_grasps, deadline=deadline, require_split=require_split)
     root, length, _ = _root(sp, solver)
-    extras = {"sigma_equivalent": [list(p) for p in sp.sigma_equivalent_pairs()],
+    extras = {"sigma_equivalent": [list(p) for p in sp.sigma_equivalent_pairs()], "leaf_rule": sp.leaf_rule,
               "states_expanded": solver.expanded, "grasps_tried": solver.tried}
     out = Plan(sp.eps, planner_name, sp.names, root, extras)
     assert out.length == length
