@@ -92,7 +92,12 @@ def _number(x, where: str) -> float:
     return float(x)
 
 
-def _node_from_json(obj, names: set[str], where: str):
+def _node_from_json(obj, names: set[str], where: str, intern: dict | None = None):
+    node = _node_from_json_raw(obj, names, where, {} if intern is None else intern)
+    return node
+
+
+def _node_from_json_raw(obj, names: set[str], where: str, intern: dict):
     if not isinstance(obj, dict):
         raise FileFormatError(f"plan file: {where} is not an object")
     if "leaf" in obj:
@@ -107,7 +112,8 @@ def _node_from_json(obj, names: set[str], where: str):
             if not isinstance(ori, list) or not all(isinstance(o, dict) and "part" in o and "phi" in o for o in ori):
                 raise FileFormatError(f"plan file: {where}.orientations must be a list of {{part, phi}}")
             ori = tuple((str(o["part"]), _number(o["phi"], f"{where}.orientations.phi")) for o in ori)
-        return Leaf(tuple(leaf), ori)
+        node = Leaf(tuple(leaf), ori)
+        return intern.setdefault(node, node)
     if "grasp" in obj:
         x = _number(obj["grasp"], f"{where}.grasp")
         br = obj.get("branches")
@@ -118,8 +124,11 @@ def _node_from_json(obj, names: set[str], where: str):
             if not isinstance(b, dict) or "diameter" not in b or "node" not in b:
                 raise FileFormatError(f"plan file: {where}.branches[{i}] needs 'diameter' and 'node'")
             out.append((_number(b["diameter"], f"{where}.branches[{i}].diameter"),
-                        _node_from_json(b["node"], names, f"{where}.branches[{i}].node")))
-        return GraspNode(x, tuple(out))
+                        _node_from_json_raw(b["node"], names, f"{where}.branches[{i}].node", intern)))
+        # Equal subtrees become one object (a plan file repeats a subtree under
+        # every branch diameter that leads to it), so walks can share them.
+        node = GraspNode(x, tuple(out))
+        return intern.setdefault(node, node)
     raise FileFormatError(f"plan file: {where} is neither a grasp nor a leaf")
 
 

@@ -202,9 +202,17 @@ def verify_plan(parts, plan: Plan, eps: float | None = None, max_failures: int =
         def walk_after(node, s, trace, interval, depth):
             z, D = float(tf.fixed_points[s]), float(tf.step_diameters[s])
             for i in reading_branches(node, D, eps):
+                # Several branch diameters may lead to one subtree (the package
+                # planner labels every diameter of a group): the walk from the
+                # same subtree and state is the same, so it is done once.
+                key = (id(node.branches[i][1]), s, depth)
+                if key in visited:
+                    continue
+                visited.add(key)
                 step = {"grasp": float(node.grasp), "phi": z, "diameter": D, "branch": float(node.branches[i][0])}
                 walk(node.branches[i][1], z, trace + [step], interval, depth)
 
+        visited: set = set()
         root = plan.root
         if isinstance(root, Leaf):
             walk(root, 0.0, [], (0.0, PI), 0)

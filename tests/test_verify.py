@@ -105,4 +105,4 @@ def test_every_suboptimal_plan_on_canonical_parts_verifies():
             p = suboptimal(parts, eps, angle=angle).plan
             rep = verify_plan(parts, p)
             assert rep.correct, rep.failures[:1]
-            assert noise_tolerance(parts, p) >= eps
+            assert noise_tolerance(parts, p) >= eps * (1 - 1e-5)  # bisection resolution

@@ -76,13 +76,22 @@ class _Builder:
         self.lookahead = lookahead
         self.thr = graph.join_threshold
         self.lists = {v.id: ([], []) for v in graph.vertices}
-        self.events = {"grasps": 0, "no_partition": 0, "fallback_atoms": 0, "cuts": 0, "lookahead": 0, "stuck": 0}
+        self.events = {"grasps": 0, "no_partition": 0, "fallback_atoms": 0, "cells": 0, "cuts": 0, "lookahead": 0, "stuck": 0}
         self.rot_margin = math.inf
         self.min_separation = math.inf
         self.stuck_sets: list[tuple[str, ...]] = []
+        self.memo: dict = {}
 
     # -- the recursion over sets of hypotheses ----------------------------------
     def resolve(self, T: dict[int, list[int]], path: frozenset = frozenset()):
+        if not self.paper:
+            key = frozenset(T)
+            if key not in self.memo:
+                self.memo[key] = self._resolve(T, path)
+            return self.memo[key]
+        return self._resolve(T, path)
+
+    def _resolve(self, T: dict[int, list[int]], path: frozenset):
         vs = sorted(T)
         parts = sorted({self.lib.vertices[v].part_index for v in vs})
         done = len(vs) == 1 if self.paper else len(parts) == 1
@@ -106,19 +115,29 @@ class _Builder:
                 self.lists[o][1].append(float(self.lib.diameters[tgt[v]]))
         nv = sorted(newT)
         dnew = self.lib.diameters[nv]
-        if how == "cuts":
-            return self._cut_node(x, nv, dnew, newT, path | {frozenset(vs)})
         lab = group_by_threshold(dnew, self.thr)
         if lab.max() > 0:
             srt = np.sort(dnew)
             gaps = np.diff(srt)
             self.min_separation = min(self.min_separation, float(gaps[gaps > self.thr].min()))
+        if how == "cuts":
+            return self._cut_node(x, nv, dnew, newT, path | {frozenset(vs)})
+        if not self.paper:
+            return self._cell_node(x, nv, dnew, newT, path | {frozenset(vs)})
         branches = []
         for k in range(int(lab.max()) + 1):
             members = [v for v, l in zip(nv, lab) if l == k]
             sub = {v: newT[v] for v in members}
             child = self.resolve(sub, path | {frozenset(vs)})
             branches.extend(self._labels(members, child))
+        return GraspNode(float(x), tuple(branches))
+
+    def _cell_node(self, x, nv, dnew, newT, path):
+        labels, children = cell_children(dnew, self.g.eps, self.lib.scale)
+        branches = []
+        for L, ch in zip(labels, children):
+            members = [nv[i] for i in ch]
+            branches.append((float(L), self.resolve({v: newT[v] for v in members}, path)))
         return GraspNode(float(x), tuple(branches))
 
     def _cut_node(self, x, nv, dnew, newT, path):
@@ -241,8 +260,23 @@ class _Builder:
                 self.events["fallback_atoms"] += 1
         if c is not None:
             return c.x, c.width / 2, "groups"
-        # No grasp splits the set into groups: try overlapping reading cells
-        # (a non-transitive "confusable" relation, see cut_split).
+        # No grasp splits the set into groups (a chain of diameters): reading
+        # cells around every diameter keep overlapping consistent sets; any
+        # grasp whose cells are all smaller than the set makes progress.
+        cells = []
+        for k in range(len(mids)):
+            vals = self.lib.diameters[np.unique(tab[:, k])]
+            _, ch = cell_children(vals, self.g.eps, self.lib.scale)
+            big = max(len(c_) for c_ in ch)
+            if big < len(vals):
+                a, b = _atom_interval(bps, k) if len(bps) else (0.0, PI)
+                cells.append(angles.Candidate(a, b, -big, k))
+        c = angles.choose(cells, self.angle)
+        if c is not None:
+            self.events["cells"] += 1
+            return c.x, c.width / 2, "groups"
+        # Try cuts placed between the consistency intervals (a non-transitive
+        # "confusable" relation, see cut_split).
         cuts = []
         for k in range(len(mids)):
             vals = self.lib.diameters[np.unique(tab[:, k])]
@@ -287,6 +321,26 @@ class _Builder:
                 seen.add(nxt)
                 queue.append((nxt, f, depth + 1))
         return None
+
+
+def cell_children(values, eps: float, scale: float):
+    """Branch diameters = the distinct values; children = hypotheses each cell admits.
+
+    A reading nearest to label ``L_i`` lies in the closed cell between the
+    midpoints to its neighbours; a hypothesis with diameter d can give it when
+    ``[d - eps, d + eps]`` meets the cell. Returns ``(labels, children)``,
+    ``children[i]`` indexing ``values``.
+    """
+    values = np.asarray(values, float)
+    labels = np.array(distinct_values(values, scale))
+    mids = (labels[:-1] + labels[1:]) / 2
+    lo = np.searchsorted(mids, values - eps, side="left")
+    hi = np.searchsorted(mids, values + eps, side="right")
+    children: list[list[int]] = [[] for _ in labels]
+    for i, (a, b) in enumerate(zip(lo, hi)):
+        for c in range(a, b + 1):
+            children[c].append(i)
+    return labels.tolist(), children
 
 
 def cut_split(values, eps: float):
@@ -387,15 +441,21 @@ def suboptimal(parts, eps: float, *, variant: str = "package", angle: str = "sen
     g = StableDiameterGraph(parts, eps, factor=factor)
     b = _Builder(g, variant, angle, lookahead)
     lib = g.library
-    branches = []
-    q_prime = 0
-    for comp in g.components:
-        members = sorted(comp)
-        q_prime = max(q_prime, len(members))
-        child = b.resolve({v: [v] for v in members})
-        branches.extend(b._labels(members, child))
-    branches.sort(key=lambda bc: bc[0])
-    root = GraspNode(float(first_grasp), tuple(branches))
+    q_prime = max(len(c) for c in g.components)
+    if variant == "paper":
+        branches = []
+        for comp in g.components:
+            members = sorted(comp)
+            child = b.resolve({v: [v] for v in members})
+            branches.extend(b._labels(members, child))
+        branches.sort(key=lambda bc: bc[0])
+        root = GraspNode(float(first_grasp), tuple(branches))
+    else:
+        # The first grasp meets every stable orientation; each reading cell
+        # keeps the vertices consistent with it.
+        vs = [v.id for v in g.vertices]
+        root = b._cell_node(float(first_grasp), vs, lib.diameters[vs], {v: [v] for v in vs}, frozenset())
+        q_prime = max(len(ch) for ch in cell_children(lib.diameters[vs], eps, lib.scale)[1])
     sig = []
     for u, v in g.sigma_equivalent_pairs():
         a, c = g.vertices[u], g.vertices[v]
