@@ -2,7 +2,19 @@
 Paulos's "Optimal Probing Strategies" (2001), executable and checked.
 
 The top level re-exports the objects most scripts need; algorithm modules are
-named by the concept of the papers they implement.
+named by the concept of the papers they implement and imported on their own
+(they pull in networkx or cvxpy only when used):
+
+- ``shapediam.polygon``, ``shapediam.diameter``: parts and exact diameter functions.
+- ``shapediam.validity`` (Theorem 1), ``shapediam.reconstruction`` (Lemmas 1-2,
+  Theorem 2, Appendix A), ``shapediam.exact`` (the same in sympy).
+- ``shapediam.family`` (Theorem 3), ``shapediam.minimal``, ``shapediam.segments``,
+  ``shapediam.reductions`` (Section 2.1: Theorems 4-5, Lemmas 3-4).
+- ``shapediam.squeeze``, ``shapediam.equivalence``, ``shapediam.simulate``,
+  ``shapediam.graph``, ``shapediam.planning``, ``shapediam.verify``,
+  ``shapediam.bayes`` (Section 3: recognising parts).
+- ``shapediam.probing`` (Canny & Paulos: probe placement, displacement
+  polytope, duality, probe selection, pose estimation).
 """
 
 from .diameter import DiameterFunction, diameter_function, width_bruteforce
@@ -18,7 +30,11 @@ from .errors import (
     UniqueFamilyError,
 )
 from .io import Part, read_parts
+from .plan import GraspNode, Leaf, Plan, read_plan, write_plan
 from .polygon import Polygon, convex_hull
+from .reconstruction import diameter_from_phi_t, lemma1_counts, phi_t_from_diameter, same_diameter_function
+from .squeeze import TransferFunction, transfer_function
+from .validity import printed_conditions, validate_diameter_function
 
 __version__ = "0.1.0"
 
@@ -30,6 +46,19 @@ __all__ = [
     "width_bruteforce",
     "Part",
     "read_parts",
+    "Plan",
+    "GraspNode",
+    "Leaf",
+    "read_plan",
+    "write_plan",
+    "TransferFunction",
+    "transfer_function",
+    "lemma1_counts",
+    "phi_t_from_diameter",
+    "diameter_from_phi_t",
+    "same_diameter_function",
+    "printed_conditions",
+    "validate_diameter_function",
     "ShapediamError",
     "InvalidInputError",
     "GeometryError",
