@@ -16,18 +16,22 @@ Two variants share the code:
 ``variant="package"`` (default) -- the same algorithm made correct for
   spec.md's reading model. A reading ``D + noise`` with ``|noise| <= eps`` can
   be within eps of two stable diameters up to ``2 eps`` apart, so the graph
-  joins diameters within ``2 eps``, ``R(e)`` asks for a difference larger than
-  ``2 eps``, and a node gets one branch per distinct diameter (each leading to
-  its group's subtree: a reading within eps of a member is then nearer to some
-  member of the same group than to any member of another group). A grasp must
-  split the set into at least two groups; when the chosen edge's angle does not
-  (a chain of diameters, possible once a group is not a clique), every atom of
-  the set is tried; when no single grasp splits it, a short look-ahead over
-  grasps that only move the hypotheses is tried (sigma-equivalence at one pair
-  of orientations does not survive migration in general, footnote 19). Sets
-  that cannot be split at all end in a leaf naming their parts, which are then
-  reported as sigma-equivalent. It stops as soon as the part is known
-  (footnote 13), not the orientation.
+  joins diameters within ``2 eps`` and ``R(e)`` asks for a difference larger
+  than ``2 eps``. A node has one branch per distinct diameter; the child of a
+  branch holds every hypothesis whose interval ``[d - eps, d + eps]`` meets the
+  branch's reading cell (the readings nearest to it), so children may overlap
+  and a component need not be a clique (a chain of close diameters is cut into
+  small windows by the first reading). The grasp is chosen as in the paper
+  (an angle of R(e) for the first pair of different parts with a non-empty
+  R(e)) if it splits the set into groups more than 2 eps apart; otherwise any
+  atom that does; otherwise any atom whose cells are all smaller than the set;
+  otherwise cuts placed between the consistency intervals (:func:`cut_split`);
+  otherwise a short look-ahead over grasps that only move the hypotheses
+  (sigma-equivalence at one pair of orientations does not survive migration
+  in general, footnote 19). Sets that cannot be split end in a leaf naming
+  their parts, reported as indistinguishable. It stops as soon as the part is
+  known (footnote 13), not the orientation. Subtrees of equal hypothesis
+  sets are built once.
 
 Every returned plan can be checked with :func:`shapediam.verify.verify_plan`.
 """
