@@ -119,7 +119,7 @@ def main(quick: bool = False) -> dict:
             t_graph, g = best_time(build_graph, lib, eps, repeat=rep)
             t_base, _ = best_time(baseline_graph, lib, eps, repeat=1) if k <= 300 else (None, None)
             row = {"regime": regime, "parts": k, "N": N, "n": g.n, "edges": g.graph.number_of_edges(),
-                   "largest_clique": max(len(c) for c in g.components), "graph_s": t_graph,
+                   "largest_component": max(len(c) for c in g.components), "graph_s": t_graph,
                    "baseline_s": t_base, "baseline_over_graph": (t_base / t_graph) if t_base else None}
             for variant in ("paper", "package"):
                 t_plan, res = best_time(suboptimal, lib, eps, variant=variant, repeat=rep)
