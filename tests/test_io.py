@@ -42,3 +42,13 @@ def test_malformed_parts(tmp_path, obj):
     f.write_text(json.dumps(obj))
     with pytest.raises(FileFormatError):
         read_parts(f)
+
+
+def test_written_files_get_the_usual_mode(tmp_path):
+    import os
+
+    target = tmp_path / "mode.json"
+    write_json_atomic(target, {"a": 1})
+    mask = os.umask(0)
+    os.umask(mask)
+    assert target.stat().st_mode & 0o777 == 0o666 & ~mask
