@@ -3,7 +3,6 @@
 import itertools
 import math
 
-import networkx as nx
 import numpy as np
 import pytest
 from hypothesis import given, settings, strategies as st
@@ -11,7 +10,7 @@ from hypothesis import given, settings, strategies as st
 from shapediam import Polygon, diameter_function
 from shapediam.equivalence import sigma_equivalent
 from shapediam.errors import InvalidInputError
-from shapediam.graph import IntervalSet, PartLibrary, group_by_threshold, stable_diameter_graph
+from shapediam.graph import IntervalSet, group_by_threshold, stable_diameter_graph
 from shapediam.tolerance import ANGLE_TOL
 from tests import shapes
 from tests.strategies import convex_polygons

@@ -5,7 +5,7 @@ import math
 import numpy as np
 from hypothesis import given
 
-from shapediam import Polygon, diameter_function
+from shapediam import diameter_function
 from shapediam.squeeze import transfer_function
 from shapediam.tolerance import BOUNDARY_MARGIN, orientations_close
 from tests import shapes

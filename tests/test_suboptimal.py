@@ -2,7 +2,6 @@
 
 import math
 
-import numpy as np
 import pytest
 from hypothesis import given, settings, strategies as st
 
@@ -71,16 +70,16 @@ def test_fig12_example_both_variants_give_the_papers_two_grasp_plan():
         res = suboptimal(parts, 1e-3, variant=variant)
         rep = verify_plan(parts, res.plan)
         assert rep.correct and rep.max_grasps == 2
-        # Sec. 3.5.3: the second grasp is a rotation at which every R(e) of an
-        # edge between different parts holds (the paper names 90 degrees).
+        # Sec. 3.5.3: the second grasp resolves every edge between different
+        # parts of the clique the first reading hashed onto.
         g = res.graph
         for _, child in res.plan.root.branches:
-            x = child.grasp
-            for u, v in g.graph.edges:
-                if g.vertices[u].part != g.vertices[v].part and g.vertices[u].part in {
-                        n for _, c in child.branches for n in c.parts}:
-                    pass
-            assert 0 < x < PI
+            names = {n for _, c in child.branches for n in c.parts}
+            clique = [v.id for v in g.vertices if v.part in names and abs(v.diameter - child.branches[0][0]) < 0.6]
+            for u in clique:
+                for v in clique:
+                    if u < v and g.vertices[u].part != g.vertices[v].part and g.graph.has_edge(u, v):
+                        assert child.grasp in g.resolving_set(u, v)
 
 
 def test_paper_G_eps_plan_fails_under_the_reading_model_counterexample():
