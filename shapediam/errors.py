@@ -17,6 +17,7 @@ __all__ = [
     "SigmaEquivalentError",
     "SolverError",
     "UniqueFamilyError",
+    "OutputError",
 ]
 
 
@@ -65,3 +66,7 @@ class SolverError(ShapediamError):
 
 class UniqueFamilyError(ShapediamError):
     """The diameter function has exactly one polygon (a parallelogram's)."""
+
+
+class OutputError(ShapediamError):
+    """An output file that cannot be written (missing folder, permissions)."""

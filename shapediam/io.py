@@ -9,13 +9,12 @@ same folder, then rename).
 from __future__ import annotations
 
 import json
-import math
 import os
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
-from .errors import FileFormatError, GeometryError
+from .errors import FileFormatError, GeometryError, OutputError
 from .polygon import Polygon
 
 __all__ = ["Part", "read_json", "read_parts", "parts_to_json", "write_json_atomic", "write_bytes_atomic", "dumps"]
@@ -103,12 +102,6 @@ def parts_to_json(parts) -> dict:
     return {"parts": out}
 
 
-def _clean(obj):
-    if isinstance(obj, float) and not math.isfinite(obj):
-        raise ValueError("refusing to write a non-finite number to JSON")
-    return obj
-
-
 def dumps(obj, indent: int | None = 2) -> str:
     """JSON text with no NaN or infinity (``null`` must be used instead)."""
     return json.dumps(obj, indent=indent, allow_nan=False)
@@ -123,11 +116,28 @@ def _current_umask() -> int:
 _UMASK = _current_umask()
 
 
-def write_bytes_atomic(path, data: bytes) -> None:
-    """Write ``data`` to ``path`` through a temporary file and a rename."""
+def write_bytes_atomic(path, data: bytes, make_parents: bool = False) -> None:
+    """Write ``data`` to ``path`` through a temporary file and a rename.
+
+    The folder must exist unless ``make_parents`` (the figure writers use
+    it); a user's ``-o`` into a missing folder is an error, not a new folder.
+
+    Raises
+    ------
+    OutputError
+        The folder is missing, the path is a folder, or the OS refuses.
+    """
     p = Path(path)
-    p.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=p.parent)
+    if make_parents:
+        p.parent.mkdir(parents=True, exist_ok=True)
+    elif not p.parent.is_dir():
+        raise OutputError(f"cannot write {str(p)!r}: folder {str(p.parent)!r} does not exist")
+    if p.is_dir():
+        raise OutputError(f"cannot write {str(p)!r}: it is a folder")
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=p.parent)
+    except OSError as exc:
+        raise OutputError(f"cannot write {str(p)!r}: {exc.strerror or exc}") from None
     try:
         # mkstemp makes the file 0600; give it the mode a plain open() would.
         os.fchmod(fd, 0o666 & ~_UMASK)
@@ -136,15 +146,17 @@ def write_bytes_atomic(path, data: bytes) -> None:
             fh.flush()
             os.fsync(fh.fileno())
         os.replace(tmp, p)
-    except BaseException:
+    except BaseException as exc:
         try:
             os.unlink(tmp)
         except FileNotFoundError:
             pass
+        if isinstance(exc, OSError):
+            raise OutputError(f"cannot write {str(p)!r}: {exc.strerror or exc}") from None
         raise
 
 
-def write_json_atomic(path, obj, indent: int | None = 2) -> None:
+def write_json_atomic(path, obj, indent: int | None = 2, make_parents: bool = False) -> None:
     """Serialise first, then write atomically: an error leaves no file behind."""
     text = dumps(obj, indent=indent) + "\n"
-    write_bytes_atomic(path, text.encode("utf-8"))
+    write_bytes_atomic(path, text.encode("utf-8"), make_parents=make_parents)

@@ -105,7 +105,7 @@ def save_figure(fig, name: str, fmt: str = "png") -> Path:
     with plt.rc_context(STYLE):
         fig.savefig(buf, format=fmt, dpi=DPI, metadata=_METADATA.get(fmt), bbox_inches="tight", pad_inches=0.05)
     plt.close(fig)
-    write_bytes_atomic(path, buf.getvalue())
+    write_bytes_atomic(path, buf.getvalue(), make_parents=True)
     _record(path)
     return path
 
@@ -123,7 +123,7 @@ def save_table(rows, name: str, columns=None) -> Path:
     lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
     lines += ["| " + " | ".join(fmt(r.get(c, "")) for c in cols) + " |" for r in rows]
     path = figures_dir() / f"{name}.md"
-    write_bytes_atomic(path, ("\n".join(lines) + "\n").encode("utf-8"))
+    write_bytes_atomic(path, ("\n".join(lines) + "\n").encode("utf-8"), make_parents=True)
     _record(path)
     return path
 
@@ -131,6 +131,6 @@ def save_table(rows, name: str, columns=None) -> Path:
 def save_json(obj, name: str) -> Path:
     """Save ``obj`` as ``<figures_dir>/<name>.json`` (sorted keys, fixed layout)."""
     path = figures_dir() / f"{name}.json"
-    write_bytes_atomic(path, (dumps(obj) + "\n").encode("utf-8"))
+    write_bytes_atomic(path, (dumps(obj) + "\n").encode("utf-8"), make_parents=True)
     _record(path)
     return path

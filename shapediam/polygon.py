@@ -35,6 +35,8 @@ def as_points(points, name: str = "points") -> np.ndarray:
     """
     try:
         arr = np.asarray(points, dtype=float)
+    except OverflowError:
+        raise GeometryError(f"{name} has a coordinate too large for a float") from None
     except (TypeError, ValueError) as exc:
         raise GeometryError(f"{name} must be a list of [x, y] number pairs ({exc})") from None
     if arr.ndim != 2 or arr.shape[1] != 2:

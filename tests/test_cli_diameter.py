@@ -74,3 +74,8 @@ def test_console_script_never_tracebacks(tmp_path):
     f.write_text("[1, 2")
     r = subprocess.run([sys.executable, "-m", "shapediam", "diameter", str(f)], capture_output=True, text=True)
     assert r.returncode == 2 and "Traceback" not in r.stderr and len(r.stderr.strip().splitlines()) == 1
+
+
+def test_output_into_missing_folder_exits_2(parts_file, tmp_path, capsys):
+    code, out, err = run(["diameter", str(parts_file), "-o", str(tmp_path / "nope" / "x.json")], capsys)
+    assert code == 2 and out == "" and "does not exist" in err and len(err.strip().splitlines()) == 1

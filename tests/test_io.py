@@ -52,3 +52,21 @@ def test_written_files_get_the_usual_mode(tmp_path):
     mask = os.umask(0)
     os.umask(mask)
     assert target.stat().st_mode & 0o777 == 0o666 & ~mask
+
+
+def test_missing_output_folder_is_an_error_not_a_new_folder(tmp_path):
+    from shapediam.errors import OutputError
+
+    target = tmp_path / "missing" / "out.json"
+    with pytest.raises(OutputError, match="does not exist"):
+        write_json_atomic(target, {"a": 1})
+    assert not (tmp_path / "missing").exists()
+    with pytest.raises(OutputError, match="folder"):
+        write_json_atomic(tmp_path, {"a": 1})
+
+
+def test_huge_integer_coordinates_are_a_geometry_error():
+    from shapediam.errors import GeometryError
+
+    with pytest.raises(GeometryError, match="too large"):
+        Polygon([[0, 0], [10**400, 0], [0, 1]])

@@ -53,9 +53,12 @@ def nonneg_int(text: str) -> int:
 
 
 def positive_int(text: str) -> int:
-    x = nonneg_int(text)
-    if x == 0:
-        raise argparse.ArgumentTypeError("must be >= 1, got 0")
+    try:
+        x = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
+    if x < 1:
+        raise argparse.ArgumentTypeError(f"must be >= 1, got {text}")
     return x
 
 
