@@ -11,11 +11,11 @@ from __future__ import annotations
 
 import math
 
-from ..errors import InvalidInputError
+from ..errors import InvalidInputError, SolverError
 from ..io import read_parts
 from ..probing.displacement import displacement_polytope
 from ..probing.placement import initial_probes
-from ..probing.selection import best_subset_of_size, select_probes
+from ..probing.selection import best_subset_of_size, select_probes, spanning_subset, within_target
 from ._common import add_output_option, emit, finite_float, nonneg_int
 
 # Parts with at most this many candidate probes also get the exact MILP.
@@ -43,6 +43,21 @@ def _quality(x: float):
     return float(x) if math.isfinite(x) else None
 
 
+def _unbounded_reason(placement, S0, n_edges: int) -> str:
+    """Why no finite quality: every edge too short for the strip, or the probes' free direction."""
+    short = placement.short_edges
+    if len(placement.probes) == 0:
+        lengths = [e.length for e in short]
+        needed = [e.needed for e in short]
+        return (f"every edge is too short for the sigma-strip: all {len(short)} edges are "
+                f"{min(lengths):.6g} ... {max(lengths):.6g} long, each needs at least "
+                f"{min(needed):.6g} ... {max(needed):.6g} to hold a probe; no probe can be placed")
+    msg = S0.reason()
+    if short:
+        msg += f"; {len(short)} of {n_edges} edges are too short for the sigma-strip (see short_edges)"
+    return msg
+
+
 def probe_record(part, sigma: float, eps: float, count=None, quality=None, slack=None, seed=0) -> dict:
     """The spec's output record for one part."""
     if not (math.isfinite(sigma) and sigma > 0):
@@ -61,15 +76,19 @@ def probe_record(part, sigma: float, eps: float, count=None, quality=None, slack
            "radius": poly.radius, "hull_used": part.hull_used,
            "short_edges": [s.to_dict() for s in placement.short_edges],
            "initial_count": len(cand), "initial_quality": _quality(S0.gamma)}
+    # --count is validated before anything else so that bounded and unbounded parts agree.
+    if count is not None and count > len(cand):
+        raise InvalidInputError(f"--count {count} exceeds the {len(cand)} initial probes of part {part.name!r}")
     if not S0.bounded:
-        rec.update({"probes": cand.to_records(), "count": len(cand), "quality": None, "method": "initial",
-                    "reason": S0.reason(), "free_direction": S0.free_direction.tolist()})
+        sub = cand if count is None else cand.subset(spanning_subset(cand, count))
+        rec.update({"probes": sub.to_records(), "count": len(sub), "quality": None,
+                    "method": "initial" if count is None else "best-of-size",
+                    "reason": _unbounded_reason(placement, S0, len(poly.vertices)),
+                    "free_direction": S0.free_direction.tolist()})
         return rec
     if count is not None:
-        if count > len(cand):
-            raise InvalidInputError(f"--count {count} exceeds the {len(cand)} initial probes of part {part.name!r}")
         if count < 3:
-            sub = cand.subset(list(range(count)))
+            sub = cand.subset(spanning_subset(cand, count))
             S = displacement_polytope(sub, eps)
             rec.update({"probes": sub.to_records(), "count": count, "quality": None, "method": "best-of-size",
                         "reason": S.reason() + "; fewer than three probes never fix a planar pose",
@@ -79,7 +98,7 @@ def probe_record(part, sigma: float, eps: float, count=None, quality=None, slack
         target = None
     else:
         if quality is not None:
-            if quality < S0.gamma * (1 - 1e-9):
+            if not within_target(S0.gamma, quality):
                 raise InvalidInputError(f"no probe set reaches quality {quality:g}: all {len(cand)} initial probes "
                                         f"give {S0.gamma:.6g}")
             target = max(quality, S0.gamma)
@@ -93,6 +112,11 @@ def probe_record(part, sigma: float, eps: float, count=None, quality=None, slack
                 "proven_minimal": bool(sel.optimal)})
     if target is not None:
         rec["target_quality"] = target
+        # The spec's promise, re-checked on the set actually printed (REL_TOL only).
+        met = within_target(S.gamma, quality if quality is not None else target)
+        rec["proven_minimal"] = bool(sel.optimal and met)
+        if not met:
+            raise SolverError(f"the chosen probes give quality {S.gamma:.10g}, above the requested {target:.10g}")
     if not S.bounded:
         rec.update({"reason": S.reason(), "free_direction": S.free_direction.tolist()})
     return rec

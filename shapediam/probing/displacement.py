@@ -35,6 +35,7 @@ import numpy as np
 
 from ..errors import InvalidInputError, SolverError
 from ..tolerance import REL_TOL
+from ._common import SOLVER_TOL, readonly, require_positive, symmetric_halfspaces
 
 __all__ = [
     "ProbeSet",
@@ -51,21 +52,12 @@ __all__ = [
 ]
 
 
-def _readonly(a) -> np.ndarray:
-    a = np.array(a, dtype=float)
-    a.setflags(write=False)
-    return a
+_readonly = readonly
 
 
 def require_eps(eps) -> float:
     """``eps`` as a float, or :class:`InvalidInputError` unless finite and > 0."""
-    try:
-        e = float(eps)
-    except (TypeError, ValueError):
-        raise InvalidInputError(f"eps must be a number, got {eps!r}") from None
-    if not (math.isfinite(e) and e > 0):
-        raise InvalidInputError(f"eps must be a positive finite number, got {eps!r}")
-    return e
+    return require_positive("eps", eps)
 
 
 def _perp(v: np.ndarray) -> np.ndarray:
@@ -208,9 +200,7 @@ def probe_halfspaces(probes: ProbeSet, eps: float) -> np.ndarray:
         Rows ``[a, -2 eps]`` then ``[-a, -2 eps]`` meaning ``a . u - 2 eps <= 0``
         and ``-a . u - 2 eps <= 0`` (scipy's ``HalfspaceIntersection`` layout).
     """
-    b = 2 * require_eps(eps)
-    a = probes.rows
-    return np.vstack([np.column_stack([a, -b * np.ones(len(a))]), np.column_stack([-a, -b * np.ones(len(a))])])
+    return symmetric_halfspaces(probes.rows, 2 * require_eps(eps))
 
 
 @dataclass(frozen=True)
@@ -248,7 +238,7 @@ def _rank_and_null(rows: np.ndarray) -> tuple[int, np.ndarray | None]:
     _, s_full, vt = np.linalg.svd(rows, full_matrices=False)
     rank = int(np.count_nonzero(s_full > REL_TOL * max(s_full[0], np.finfo(float).tiny)))
     if rank < 3:
-        return rank, vt[-1] / np.linalg.norm(vt[-1])
+        return rank, _readonly(vt[-1] / np.linalg.norm(vt[-1]))
     return 3, None
 
 
@@ -286,15 +276,13 @@ def farthest_point(rows, bound: float, method: str = "dual") -> Farthest:
             rho = float(off[j])
             if rho <= 0:
                 raise SolverError("dual hull does not contain the origin")
-            return Farthest(1.0 / rho, hull.equations[j, :3] / rho, None, 3)
+            return Farthest(1.0 / rho, _readonly(hull.equations[j, :3] / rho), None, 3)
         if method == "vertex":
-            hs = np.vstack([np.column_stack([rows, -bound * np.ones(len(rows))]),
-                            np.column_stack([-rows, -bound * np.ones(len(rows))])])
-            hi = HalfspaceIntersection(hs, np.zeros(3))
+            hi = HalfspaceIntersection(symmetric_halfspaces(rows, bound), np.zeros(3))
             v = hi.intersections
             nv = np.linalg.norm(v, axis=1)
             j = int(np.argmax(nv))
-            return Farthest(float(nv[j]), v[j].copy(), None, 3)
+            return Farthest(float(nv[j]), _readonly(v[j]), None, 3)
     except QhullError as exc:
         if len(rows) <= 60:
             return farthest_point_bruteforce(rows, bound)
@@ -321,13 +309,13 @@ def farthest_point_bruteforce(rows, bound: float) -> Farthest:
         if abs(np.linalg.det(m)) <= REL_TOL * np.prod(np.linalg.norm(m, axis=1)):
             continue
         cand = np.linalg.solve(m, (signs * bound).T).T  # (8, 3)
-        ok = np.all(np.abs(cand @ rows.T) <= bound * (1 + 1e3 * REL_TOL), axis=1)
+        ok = np.all(np.abs(cand @ rows.T) <= bound * (1 + SOLVER_TOL), axis=1)
         if np.any(ok):
             nv = np.linalg.norm(cand[ok], axis=1)
             t = int(np.argmax(nv))
             if nv[t] > best:
                 best, arg = float(nv[t]), cand[ok][t]
-    return Farthest(best, arg, None, 3)
+    return Farthest(best, None if arg is None else _readonly(arg), None, 3)
 
 
 @dataclass(frozen=True, eq=False)
@@ -387,7 +375,7 @@ class DisplacementPolytope:
         hi = HalfspaceIntersection(probe_halfspaces(self.probes, self.eps), np.zeros(3))
         v = hi.intersections
         # qhull repeats a vertex once per facet through it; keep one copy.
-        key = np.round(v / (self.gamma * 1e-9), 0)
+        key = np.round(v / (self.gamma * REL_TOL), 0)
         _, first = np.unique(key, axis=0, return_index=True)
         return _readonly(v[np.sort(first)])
 
@@ -442,8 +430,7 @@ def translational_polygon(probes: ProbeSet, eps: float) -> TranslationalPolygon:
         return TranslationalPolygon(None, math.inf, math.inf)
     from scipy.spatial import ConvexHull, HalfspaceIntersection
 
-    hs = np.vstack([np.column_stack([n, -b * np.ones(len(n))]), np.column_stack([-n, -b * np.ones(len(n))])])
-    v = HalfspaceIntersection(hs, np.zeros(2)).intersections
+    v = HalfspaceIntersection(symmetric_halfspaces(n, b), np.zeros(2)).intersections
     hull = ConvexHull(v)
     v = v[hull.vertices]
     return TranslationalPolygon(_readonly(v), float(np.max(np.linalg.norm(v, axis=1))), float(hull.volume))
@@ -469,8 +456,7 @@ def edge_displacement_region(positions, eps: float, weight: float) -> np.ndarray
         return None
     from scipy.spatial import ConvexHull, HalfspaceIntersection
 
-    hs = np.vstack([np.column_stack([rows, -b * np.ones(len(s))]), np.column_stack([-rows, -b * np.ones(len(s))])])
-    v = HalfspaceIntersection(hs, np.zeros(2)).intersections
+    v = HalfspaceIntersection(symmetric_halfspaces(rows, b), np.zeros(2)).intersections
     return _readonly(v[ConvexHull(v).vertices])
 
 

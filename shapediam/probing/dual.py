@@ -32,6 +32,7 @@ import numpy as np
 
 from ..errors import InvalidInputError, SolverError
 from ..tolerance import REL_TOL
+from ._common import quiet_stdout, readonly
 from .displacement import ProbeSet, farthest_point, require_eps
 
 __all__ = [
@@ -97,14 +98,14 @@ class DualPolytope:
 def dual_polytope(probes: ProbeSet, eps: float) -> DualPolytope:
     """``S^D`` of Section 6 of [1]_ (qhull convex hull of the dual points)."""
     pts = dual_points(probes, eps)
-    if len(pts) == 0 or np.linalg.matrix_rank(pts, tol=REL_TOL * max(np.abs(pts).max(), 1e-300)) < 3:
-        return DualPolytope(pts, 0.0, None)
+    if len(pts) == 0 or np.linalg.matrix_rank(pts, tol=REL_TOL * max(np.abs(pts).max(), np.finfo(float).tiny)) < 3:
+        return DualPolytope(readonly(pts), 0.0, None)
     from scipy.spatial import ConvexHull
 
     hull = ConvexHull(pts)
     off = -hull.equations[:, 3]
     j = int(np.argmin(off))
-    return DualPolytope(pts, float(off[j]), hull.equations[j, :3].copy())
+    return DualPolytope(readonly(pts), float(off[j]), readonly(hull.equations[j, :3]))
 
 
 def push_pull_wrenches(probes: ProbeSet) -> np.ndarray:
@@ -126,7 +127,7 @@ def grasp_quality(wrenches) -> float:
     Computed by qhull; 0 when the wrenches do not positively span wrench space.
     """
     w = np.asarray(wrenches, float).reshape(-1, 3)
-    if np.linalg.matrix_rank(w, tol=REL_TOL * max(np.abs(w).max(), 1e-300)) < 3:
+    if np.linalg.matrix_rank(w, tol=REL_TOL * max(np.abs(w).max(), np.finfo(float).tiny)) < 3:
         return 0.0
     from scipy.spatial import ConvexHull
 
@@ -148,7 +149,7 @@ def grasp_quality_bruteforce(wrenches) -> tuple[float, np.ndarray | None]:
         Unit outward normal of the nearest facet.
     """
     w = np.asarray(wrenches, float).reshape(-1, 3)
-    scale = max(float(np.abs(w).max()), 1e-300)
+    scale = max(float(np.abs(w).max()), np.finfo(float).tiny)
     best, arg = math.inf, None
     for i, j, k in itertools.combinations(range(len(w)), 3):
         nrm = np.cross(w[j] - w[i], w[k] - w[i])
@@ -188,9 +189,7 @@ def resisted_wrench(wrenches, direction) -> float:
     f = cp.Variable(len(w), nonneg=True)
     t = cp.Variable()
     prob = cp.Problem(cp.Maximize(t), [w.T @ f == t * d, cp.sum(f) <= 1])
-    from .selection import _quiet_stdout
-
-    with _quiet_stdout():
+    with quiet_stdout():
         prob.solve(solver=cp.HIGHS)
     if prob.status not in ("optimal", "optimal_inaccurate"):
         raise SolverError(f"finger-force LP ended with status {prob.status}")

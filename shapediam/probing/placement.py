@@ -29,7 +29,8 @@ import numpy as np
 
 from ..errors import InvalidInputError
 from ..polygon import Polygon
-from ..tolerance import REL_TOL, length_tol
+from ..tolerance import BOUNDARY_MARGIN, REL_TOL, length_tol
+from ._common import require_positive
 from .displacement import ProbeSet
 
 __all__ = [
@@ -46,18 +47,15 @@ __all__ = [
     "exact_readings",
 ]
 
-# Probes must face their edge strictly: |beta| below this (radians) from the inward normal.
-MAX_APPROACH = math.pi / 2 - 1e-3
+# Probes must face their edge strictly: |beta| below this (radians) from the inward
+# normal. The margin is 1e3 x BOUNDARY_MARGIN (1e-3 rad): nearer tangency the strip
+# clearance w / cos(beta) exceeds 1000 w and the edge is hit at a graze.
+MAX_APPROACH = math.pi / 2 - 1e3 * BOUNDARY_MARGIN
 
 
 def require_sigma(sigma) -> float:
-    try:
-        s = float(sigma)
-    except (TypeError, ValueError):
-        raise InvalidInputError(f"sigma must be a number, got {sigma!r}") from None
-    if not (math.isfinite(s) and s > 0):
-        raise InvalidInputError(f"sigma must be a positive finite number, got {sigma!r}")
-    return s
+    """``sigma`` as a float, or :class:`InvalidInputError` unless finite and > 0."""
+    return require_positive("sigma", sigma)
 
 
 def strip_halfwidth(sigma: float, norm="2", strip: str = "exact") -> float:

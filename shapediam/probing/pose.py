@@ -22,6 +22,8 @@ import numpy as np
 
 from ..errors import InvalidInputError, SolverError
 from ..polygon import Polygon
+from ..tolerance import REL_TOL
+from ._common import SOLVER_TOL, quiet_stdout
 from .displacement import ProbeSet, displacement_polytope, probing_function, require_eps, weighted_norm
 from .placement import exact_readings, require_sigma
 
@@ -50,8 +52,6 @@ class PoseEstimate:
 def _lp_pose(A, readings, objective=None, eps=None):
     import cvxpy as cp
 
-    from .selection import _quiet_stdout
-
     o = cp.Variable(3)
     r = A @ o - readings
     if objective is None:
@@ -59,7 +59,7 @@ def _lp_pose(A, readings, objective=None, eps=None):
         prob = cp.Problem(cp.Minimize(t), [r <= t, -r <= t])
     else:
         prob = cp.Problem(cp.Maximize(objective @ o), [r <= eps, -r <= eps])
-    with _quiet_stdout():
+    with quiet_stdout():
         prob.solve(solver=cp.HIGHS)
     if prob.status not in ("optimal", "optimal_inaccurate"):
         return None, prob.status
@@ -87,7 +87,7 @@ def estimate_pose(probes: ProbeSet, readings, eps: float) -> PoseEstimate:
     if o is None:
         raise SolverError(f"pose LP ended with status {val}")
     res = float(np.max(np.abs(probes.linear_map @ o - rd)))
-    return PoseEstimate(o, res, res <= e * (1 + 1e-9))
+    return PoseEstimate(o, res, res <= e * (1 + REL_TOL))
 
 
 def consistent_pose_bounds(probes: ProbeSet, readings, eps: float) -> np.ndarray | None:
@@ -158,7 +158,7 @@ class MonteCarlo:
                 "exceed_gamma": int(np.count_nonzero(self.errors > self.gamma)),
                 "max_second_order": float(self.second_order.max()),
                 "max_second_order_over_eps": float(self.second_order.max() / self.eps),
-                "within_second_order_bound": bool(np.all(self.errors <= self.bound_with_second_order * (1 + 1e-6))),
+                "within_second_order_bound": bool(np.all(self.errors <= self.bound_with_second_order * (1 + SOLVER_TOL))),
                 "wrong_edge": self.wrong_edge}
 
 

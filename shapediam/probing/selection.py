@@ -44,13 +44,13 @@ from __future__ import annotations
 
 import math
 import time
-from contextlib import contextmanager
 from dataclasses import dataclass, field, replace
 
 import numpy as np
 
 from ..errors import InvalidInputError, SolverError
 from ..tolerance import REL_TOL
+from ._common import SOLVER_TOL, quiet_stdout, readonly, symmetric_halfspaces
 from .displacement import ProbeSet, farthest_point, require_eps
 
 __all__ = [
@@ -66,9 +66,17 @@ __all__ = [
     "METHODS",
 ]
 
-# Relative slack of "Gamma(S') <= target": qhull's facet offsets carry rounding
-# of a few hundred ulps on the sets we build.
-FEAS_TOL = 1e3 * REL_TOL
+# "Gamma(S') <= target" and range membership are decided with the policy's
+# REL_TOL only (spec: the returned quality is at most the requested one). A
+# looser membership slack would let a set that misses the target by less than
+# the slack keep "hitting" the very range that certifies its failure, and
+# constraint generation would never cut it off.
+FEAS_TOL = REL_TOL
+
+
+def within_target(gamma: float, target: float) -> bool:
+    """``gamma <= target`` up to the tolerance policy's relative REL_TOL."""
+    return bool(math.isfinite(gamma) and gamma <= target * (1 + REL_TOL))
 
 
 def sphere_directions(m: int) -> np.ndarray:
@@ -114,7 +122,7 @@ class CoverProblem:
             raise InvalidInputError(f"target quality must be positive, got {target!r}")
         if not self.full.bounded:
             raise InvalidInputError("the candidate probes leave S unbounded: no subset can reach a finite quality")
-        if target < self.full.gamma * (1 - FEAS_TOL):
+        if not within_target(self.full.gamma, target):
             raise InvalidInputError(f"no subset reaches quality {target:.6g}: all candidates together give "
                                     f"{self.full.gamma:.6g}")
         self.target = float(target)
@@ -137,7 +145,7 @@ class CoverProblem:
         f = self.gamma(groups)
         if not f.bounded:
             return False, f, [f.free_direction]
-        if f.gamma <= self.target * (1 + FEAS_TOL):
+        if within_target(f.gamma, self.target):
             return True, f, []
         dirs = [f.point / np.linalg.norm(f.point)]
         if all_vertices:
@@ -145,10 +153,8 @@ class CoverProblem:
 
             idx = self.probe_index(groups)
             a = self.rows[idx]
-            hs = np.vstack([np.column_stack([a, -self.bound * np.ones(len(a))]),
-                            np.column_stack([-a, -self.bound * np.ones(len(a))])])
             try:
-                v = HalfspaceIntersection(hs, np.zeros(3)).intersections
+                v = HalfspaceIntersection(symmetric_halfspaces(a, self.bound), np.zeros(3)).intersections
                 nv = np.linalg.norm(v, axis=1)
                 far = v[nv > self.target * (1 + FEAS_TOL)]
                 dirs += list(far / np.linalg.norm(far, axis=1, keepdims=True))
@@ -170,7 +176,7 @@ class CoverProblem:
 
     def in_range(self, w) -> np.ndarray:
         """Groups hitting the range of direction ``w`` (boolean ``(G,)``)."""
-        return self.scores(w) >= self.rho * (1 - FEAS_TOL)
+        return self.scores(w) >= self.rho * (1 - REL_TOL)
 
     def cover_matrix(self, directions):
         """Sparse incidence ``(m, G)`` of ranges (rows) and groups."""
@@ -251,9 +257,15 @@ class Selection:
 def _finish(problem: CoverProblem, groups, method, raw_count, optimal=False, **info) -> Selection:
     g = np.array(sorted(set(int(x) for x in groups)), int)
     f = problem.gamma(g)
-    ok = f.bounded and f.gamma <= problem.target * (1 + FEAS_TOL)
-    return Selection(problem.probe_index(g), problem.labels[g], float(f.gamma), problem.target, method, bool(ok),
+    ok = f.bounded and within_target(f.gamma, problem.target)
+    return Selection(_ro_int(problem.probe_index(g)), _ro_int(problem.labels[g]), float(f.gamma), problem.target, method, bool(ok),
                      int(raw_count), bool(optimal and ok), dict(info))
+
+
+def _ro_int(a) -> np.ndarray:
+    a = np.array(a, dtype=int)
+    a.setflags(write=False)
+    return a
 
 
 def _weighted_sample(rng, logw: np.ndarray, size: int) -> np.ndarray:
@@ -336,7 +348,7 @@ def _bg_unpaired(problem: CoverProblem, seed, growth, prune) -> Selection:
         off = -h.equations[:, 3]
         j = int(np.argmin(off))
         # off <= 0: the origin is outside conv(d), the facet normal is a free direction.
-        if off[j] > 0 and 1 / off[j] <= problem.target * (1 + FEAS_TOL):
+        if off[j] > 0 and within_target(1 / off[j], problem.target):
             return True, None
         return False, h.equations[j, :3]
 
@@ -360,7 +372,7 @@ def _bg_unpaired(problem: CoverProblem, seed, growth, prune) -> Selection:
                 return _finish(problem, problem.group_of[probes], "bronnimann-goodrich-unpaired", len(net),
                                rounds=total, halfspaces=len(sel), final_c=c)
             if w is not None:
-                logw[pts @ w >= rho * (1 - FEAS_TOL)] += math.log(2.0)
+                logw[pts @ w >= rho * (1 - REL_TOL)] += math.log(2.0)
         if c >= 2 * k:
             return _finish(problem, range(problem.n_groups), "bronnimann-goodrich-unpaired", 2 * k, rounds=total,
                            halfspaces=2 * k, final_c=c)
@@ -379,7 +391,7 @@ def greedy_deepest_cut(problem: CoverProblem, prune: bool = True, limit: int | N
     taken = np.zeros(problem.n_groups, bool)
     while True:
         f = problem.gamma(chosen)
-        if f.bounded and f.gamma <= problem.target * (1 + FEAS_TOL):
+        if f.bounded and within_target(f.gamma, problem.target):
             break
         if limit is not None and len(chosen) >= limit:
             break
@@ -408,42 +420,17 @@ def greedy_deepest_cut(problem: CoverProblem, prune: bool = True, limit: int | N
 
 def _initial_directions(problem: CoverProblem, m: int) -> list[np.ndarray]:
     dirs = list(sphere_directions(m))
-    try:
-        from scipy.spatial import HalfspaceIntersection
+    from scipy.spatial import HalfspaceIntersection, QhullError
 
-        a = problem.rows
-        hs = np.vstack([np.column_stack([a, -problem.bound * np.ones(len(a))]),
-                        np.column_stack([-a, -problem.bound * np.ones(len(a))])])
-        v = HalfspaceIntersection(hs, np.zeros(3)).intersections
+    try:
+        v = HalfspaceIntersection(symmetric_halfspaces(problem.rows, problem.bound), np.zeros(3)).intersections
         nv = np.linalg.norm(v, axis=1)
         # The vertices farthest out carry the binding ranges; thousands of others add little.
         top = np.argsort(-nv)[: max(m, 8)]
         dirs += list(v[top] / nv[top, None])
-    except Exception:  # noqa: BLE001 - the sphere directions alone are a valid start
-        pass
+    except QhullError:
+        pass  # the sphere directions alone are a valid start
     return dirs
-
-
-@contextmanager
-def _quiet_stdout():
-    """Silence HiGHS's banner, which it writes to file descriptor 1 (it would corrupt CLI JSON)."""
-    import os
-    import sys
-
-    sys.stdout.flush()
-    try:
-        fd = sys.__stdout__.fileno()
-    except (AttributeError, ValueError, OSError):
-        yield
-        return
-    saved = os.dup(fd)
-    try:
-        with open(os.devnull, "w") as null:
-            os.dup2(null.fileno(), fd)
-            yield
-    finally:
-        os.dup2(saved, fd)
-        os.close(saved)
 
 
 def _solve_cover(problem: CoverProblem, directions, integer: bool, time_limit: float | None):
@@ -462,7 +449,7 @@ def _solve_cover(problem: CoverProblem, directions, integer: bool, time_limit: f
         opts["time_limit"] = max(float(time_limit), 0.1)
     opts["output_flag"] = False
     try:
-        with _quiet_stdout():
+        with quiet_stdout():
             prob.solve(solver=cp.HIGHS, **opts)
     except cp.error.SolverError as exc:
         raise SolverError(f"HiGHS failed: {exc}") from None
@@ -504,7 +491,7 @@ def exact_milp(problem: CoverProblem, n_directions: int = 64, time_limit: float 
                           finished=True, lower_bound=lb)
             return sel, dirs
         dirs += new
-    return Selection(np.zeros(0, int), np.zeros(0, int), math.inf, problem.target, "milp", False, 0, False,
+    return Selection(_ro_int([]), _ro_int([]), math.inf, problem.target, "milp", False, 0, False,
                      {"finished": False, "lower_bound": lb, "ranges": len(dirs)}), dirs
 
 
@@ -531,7 +518,7 @@ def lp_lower_bound(problem: CoverProblem, directions=None, n_directions: int = 2
     if res.status != 0:
         raise SolverError(f"the LP relaxation did not solve: {res.message}")
     val = float(res.fun)
-    return val, max(problem.rank_lower_bound(), int(math.ceil(val - 1e-6)))
+    return val, max(problem.rank_lower_bound(), int(math.ceil(val - SOLVER_TOL)))
 
 
 METHODS = {"bg": bronnimann_goodrich, "greedy": greedy_deepest_cut}
@@ -563,10 +550,38 @@ def select_probes(probes: ProbeSet, eps: float, target: float, methods=("bg", "g
     return best
 
 
+# best_subset_of_size tries every k-subset when there are at most this many (about 1 s).
+EXHAUSTIVE_SUBSETS = 3000
+
+
+def spanning_subset(probes: ProbeSet, k: int) -> np.ndarray:
+    """``k`` probe indices chosen greedily to span as much of displacement space as possible.
+
+    For unbounded candidate sets (no subset reaches a finite quality) and for
+    ``k < 3``: each step takes the probe whose row has the largest component
+    outside the span of those chosen (ties: lowest index). ``(k,)`` int.
+    """
+    rows = probes.rows
+    if k < 0 or k > len(rows):
+        raise InvalidInputError(f"cannot choose {k} of {len(rows)} probes")
+    chosen: list[int] = []
+    basis = np.zeros((0, 3))
+    for _ in range(k):
+        resid = rows - (rows @ basis.T) @ basis if len(basis) else rows.copy()
+        score = np.linalg.norm(resid, axis=1)
+        score[chosen] = -np.inf
+        j = int(np.argmax(score))
+        chosen.append(j)
+        if score[j] > REL_TOL * max(float(np.abs(rows).max()), np.finfo(float).tiny):
+            basis = np.vstack([basis, resid[j] / score[j]])
+    return _ro_int(sorted(chosen))
+
+
 def best_subset_of_size(probes: ProbeSet, eps: float, k: int, seed=0, steps: int = 14) -> Selection:
     """The lowest ``Gamma`` found with ``k`` probes (groups).
 
-    Starts from the deepest-cut greedy set of size ``k``, then bisects on the
+    With single probes and at most :data:`EXHAUSTIVE_SUBSETS` k-subsets this
+    is :func:`best_subset_exhaustive` (exact). Otherwise it starts from the deepest-cut greedy set of size ``k``, then bisects on the
     target (geometric mean of the bracket) with BG and greedy, and fills the
     best set found up to ``k`` groups by deepest cuts.
     """
@@ -578,12 +593,15 @@ def best_subset_of_size(probes: ProbeSet, eps: float, k: int, seed=0, steps: int
     if k >= base.n_groups:
         sel = _finish(base, range(base.n_groups), "all", base.n_groups)
         return replace(sel, target=sel.gamma)
+    if base.singletons and math.comb(base.n_groups, k) <= EXHAUSTIVE_SUBSETS:
+        # Few candidates: every k-subset is cheaper than the heuristics and exact.
+        return best_subset_exhaustive(probes, e, k)
     g0 = greedy_deepest_cut(base, prune=False, limit=k)
     best_groups, best_gamma = list(np.searchsorted(base.labels, g0.groups)), g0.gamma
     lo, hi = full.gamma, best_gamma
     if math.isfinite(hi):
         for _ in range(steps):
-            if hi <= lo * (1 + 1e-6):
+            if hi <= lo * (1 + SOLVER_TOL):
                 break
             mid = math.sqrt(lo * hi)
             pr = CoverProblem(probes, e, mid)
@@ -642,7 +660,84 @@ def best_subset_exhaustive(probes: ProbeSet, eps: float, k: int) -> Selection:
             best, arg = g, comb
     if arg is None:
         raise InvalidInputError(f"no {k}-subset leaves S bounded")
-    return Selection(np.array(arg, int), probes.groups[list(arg)], best, best, "exhaustive-size", True, k, True, {})
+    return Selection(_ro_int(arg), _ro_int(probes.groups[list(arg)]), best, best, "exhaustive-size", True, k, True, {})
 
 
-__all__ += ["exhaustive_minimum", "best_subset_exhaustive"]
+def exact_milp_unpaired(problem: CoverProblem, n_directions: int = 200, time_limit: float = 60.0,
+                        max_rounds: int = 300) -> Selection:
+    """Minimum hitting set over the 2k half-spaces as unrelated elements (Section 7's remark).
+
+    The elements are the dual points ``+-a_k / (2 eps)``; a direction ``w``
+    (one-sided now: ``w`` and ``-w`` are different ranges) is hit by a
+    half-space point ``d`` when ``d . w >= 1 / target``. Chosen half-spaces
+    ``D`` are feasible when ``conv(D)`` contains the ball of radius
+    ``1 / target`` about the origin, i.e. every facet of ``conv(D)`` is at
+    least that far; each closer facet's normal is a violated range
+    (constraint generation as in :func:`exact_milp`). The optimum is the
+    yardstick of the pairing claim: a paired optimum of ``c`` probes is a
+    feasible set of ``2 c`` half-spaces, so this optimum is at most ``2 c``.
+
+    Returns
+    -------
+    Selection
+        ``info["halfspaces"]`` the optimum number of half-spaces,
+        ``info["elements"]`` the chosen half-space indices (``j < k``: ``+a_j``,
+        else ``-a_{j-k}``); ``groups`` the probes they belong to. ``optimal``
+        only when the last MILP was solved to optimality and passed the exact
+        check.
+    """
+    import cvxpy as cp
+    from scipy.spatial import ConvexHull, QhullError
+
+    if not problem.singletons:
+        raise InvalidInputError("the unpaired MILP works on single probes, not groups")
+    t0 = time.perf_counter()
+    a = problem.rows
+    k = len(a)
+    pts = np.vstack([a, -a]) / problem.bound
+    R = 1.0 / problem.target
+
+    def violated(sel):
+        d = pts[sel]
+        if len(d) < 4 or np.linalg.matrix_rank(d, tol=REL_TOL * float(np.abs(d).max())) < 3:
+            _, _, vt = np.linalg.svd(np.vstack([d, np.zeros((3, 3))]))
+            return [vt[-1], -vt[-1]]
+        try:
+            h = ConvexHull(d)
+        except QhullError:
+            return list(sphere_directions(20)) + list(-sphere_directions(20))
+        off = -h.equations[:, 3]
+        # A facet nearer than 1 / target (or the origin outside: off <= 0) leaves a range unhit.
+        return list(h.equations[off < R * (1 - REL_TOL), :3])
+
+    sph = sphere_directions(n_directions)
+    dirs = list(sph) + list(-sph)
+    x = cp.Variable(2 * k, boolean=True)
+    for rnd in range(1, max_rounds + 1):
+        left = time_limit - (time.perf_counter() - t0)
+        if left <= 0:
+            break
+        M = np.array([pts @ w >= R * (1 - REL_TOL) for w in dirs], float)
+        M = M[M.sum(axis=1) > 0]
+        prob = cp.Problem(cp.Minimize(cp.sum(x)), [M @ x >= 1])
+        try:
+            with quiet_stdout():
+                prob.solve(solver=cp.HIGHS, time_limit=max(left, 0.1), output_flag=False)
+        except cp.error.SolverError as exc:
+            raise SolverError(f"HiGHS failed: {exc}") from None
+        if prob.status != "optimal":
+            break
+        sel = np.flatnonzero(np.asarray(x.value) > 0.5)
+        new = violated(sel)
+        if not new:
+            probes = sorted(set(int(j % k) for j in sel))
+            out = _finish(problem, probes, "milp-unpaired", len(sel), rounds=rnd, ranges=len(dirs),
+                          halfspaces=len(sel), elements=[int(j) for j in sel])
+            return replace(out, optimal=True)
+        dirs += new
+    return Selection(_ro_int([]), _ro_int([]), math.inf, problem.target, "milp-unpaired", False, 0, False,
+                     {"finished": False, "ranges": len(dirs)})
+
+
+__all__ += ["exhaustive_minimum", "best_subset_exhaustive", "exact_milp_unpaired", "spanning_subset",
+            "within_target", "EXHAUSTIVE_SUBSETS"]
