@@ -30,6 +30,7 @@ from collections import Counter
 from shapediam.planning.hypotheses import coinciding_parts
 from shapediam.planning.opt_grasp import opt_grasp, verify_static
 from shapediam.planning.optimal import plan as optimal_plan
+from shapediam.tolerance import BOUNDARY_MARGIN
 from shapediam.verify import verify_plan
 
 SIZES = (3, 4, 5, 6)
@@ -71,7 +72,8 @@ def run(n_sets: int = 2000, seed: int = 0, factors=(2.0, 1.0), with_optimal: boo
             rec = {"set": i, "k": k, "eps": eps, "factor": factor, "n": r.graph.n,
                    "q": max(len(c) for c in r.graph.maximal_cliques),
                    "cliques": bool(r.graph.all_components_cliques),
-                   "length": r.plan.length, "correct": rep.correct, "cause": cause, "n_failures": rep.n_failures}
+                   "length": r.plan.length, "correct": rep.correct, "cause": cause, "n_failures": rep.n_failures,
+                   "rotation_margin": rep.rotation_margin}
             if factor == 2.0 and with_optimal:
                 opt = optimal_plan(parts, eps)
                 orep = verify_plan(parts, opt)
@@ -93,6 +95,7 @@ def run(n_sets: int = 2000, seed: int = 0, factors=(2.0, 1.0), with_optimal: boo
 
 def summarise(records) -> dict:
     out = {}
+    out["max_length_over_n"] = max(r["length"] / r["n"] for r in records)
     for factor in sorted({r["factor"] for r in records}, reverse=True):
         rs = [r for r in records if r["factor"] == factor]
         c = Counter(r["cause"] for r in rs)
@@ -109,6 +112,7 @@ def summarise(records) -> dict:
     if opt:
         out["optimal_plans_verified"] = sum(r["optimal_correct"] for r in opt)
         out["optimal_plans"] = len(opt)
+        out["optimal_max_length_over_n"] = max(r["optimal_length"] / r["n"] for r in opt)
         out["optimal_shorter_than_printed"] = sum(r["optimal_length"] < r["length"] for r in opt)
         out["optimal_longer_than_printed"] = sum(r["optimal_length"] > r["length"] for r in opt)
         out["optimal_longer_than_printed_and_printed_correct"] = sum(
@@ -116,6 +120,13 @@ def summarise(records) -> dict:
         out["optimal_spec_plans_verified"] = sum(r["optimal_spec_correct"] for r in opt)
         out["printed_correct_and_shorter_than_optimal_spec"] = sum(
             r["correct"] and r["length"] < r["optimal_spec_length"] for r in opt)
+        # a plan whose grasp angle sits on a step boundary is correct only for an
+        # exact rotation; the planners keep BOUNDARY_MARGIN away from boundaries
+        out["printed_correct_on_a_boundary"] = sum(
+            r["correct"] and r["rotation_margin"] is not None and r["rotation_margin"] <= BOUNDARY_MARGIN for r in opt)
+        out["printed_correct_off_boundaries_and_shorter_than_optimal_spec"] = sum(
+            r["correct"] and r["length"] < r["optimal_spec_length"]
+            and (r["rotation_margin"] is None or r["rotation_margin"] > BOUNDARY_MARGIN) for r in opt)
         out["printed_correct_and_longer_than_optimal_spec"] = sum(
             r["correct"] and r["length"] > r["optimal_spec_length"] for r in opt)
     return out

@@ -63,6 +63,7 @@ def test_correct_in_its_own_static_model_when_components_are_cliques(seed):
         if not r.graph.all_components_cliques:
             continue
         assert verify_static(parts, r.plan) == []
+        assert r.plan.length <= r.graph.n  # Section 3.3: at most n measurements
         rep = verify_plan(parts, r.plan)
         # plans of at most two grasps never execute a subtree planned for unmoved vertices
         if r.plan.length <= 2:

@@ -144,8 +144,26 @@ def test_spec_leaf_rule_is_optimal_too_and_never_beaten_by_the_printed_dp(seed):
     strict = checked(parts, eps)
     assert p.length <= strict.length
     printed = opt_grasp(parts, eps, factor=2.0).plan
-    if verify_plan(parts, printed).correct:
+    rp = verify_plan(parts, printed)
+    # (a printed plan whose angle sits on a step boundary may be shorter: it is
+    # correct only for an exact rotation, and the planner keeps clear of those)
+    if rp.correct and (rp.rotation_margin is None or rp.rotation_margin > BOUNDARY_MARGIN):
         assert printed.length >= p.length
+
+
+def test_printed_plans_shorter_than_optimal_only_on_step_boundaries():
+    # set 381 of the soundness sweep: the printed DP rotates by exactly 90 degrees,
+    # where R1's orientation meets a step boundary; the verifier accepts the
+    # two-grasp plan, but any rotation error of a hair sends R1 elsewhere
+    from shapediam.planning.opt_grasp import opt_grasp
+
+    parts = coinciding_parts(4, seed=381)
+    printed = opt_grasp(parts, 0.08, factor=2.0).plan
+    rp = verify_plan(parts, printed)
+    assert rp.correct and printed.length == 2 and rp.rotation_margin < BOUNDARY_MARGIN
+    p = checked(parts, 0.08, leaf_rule="spec")
+    assert p.length == 3 and verify_plan(parts, p).rotation_margin > BOUNDARY_MARGIN
+    assert exhaustive_length(parts, 0.08, max_grasps=3, leaf_rule="spec") == 3
 
 
 def test_spec_leaf_rule_stops_at_sigma_equivalent_parts():
