@@ -37,9 +37,11 @@ import numpy as np
 from .diameter import DiameterFunction, diameter_function
 from .errors import InvalidInputError, UniqueFamilyError
 from .polygon import Polygon
-from .tolerance import ANGLE_TOL, REL_TOL, length_tol
+from .segments import match_orientations
+from .tolerance import ANGLE_TOL, length_tol
 
 __all__ = [
+    "MAX_COUNT",
     "PolygonFamily",
     "Theorem3Construction",
     "theorem3_construction",
@@ -48,6 +50,34 @@ __all__ = [
 ]
 
 _MAX_EXTREME_Z = 14
+MAX_COUNT = 10_000
+"""Most members :meth:`PolygonFamily.sample` draws in one call (memory: ``count * Z`` floats)."""
+
+
+def _unique_rows(arr: np.ndarray, tol: float) -> np.ndarray:
+    """Indices (increasing) of a greedy subset of rows no two within ``tol`` in max norm.
+
+    A row is dropped when an earlier kept row is within ``tol`` of it.
+    O(K log K) with a k-d tree; one parameter vector ``a`` is one polygon up
+    to translation, so this is distinctness of the polygons.
+    """
+    from scipy.spatial import cKDTree
+
+    K = len(arr)
+    if K <= 1:
+        return np.arange(K)
+    pairs = cKDTree(arr).query_pairs(tol, p=np.inf, output_type="ndarray")
+    if len(pairs) == 0:
+        return np.arange(K)
+    nbrs: dict = {}
+    for i, j in pairs:
+        lo, hi = (int(i), int(j)) if i < j else (int(j), int(i))
+        nbrs.setdefault(hi, []).append(lo)
+    keep = np.ones(K, dtype=bool)
+    for hi in sorted(nbrs):
+        if any(keep[lo] for lo in nbrs[hi]):
+            keep[hi] = False
+    return np.flatnonzero(keep)
 
 
 def _ro(a) -> np.ndarray:
@@ -182,23 +212,18 @@ class PolygonFamily:
         """
         P = polygon if isinstance(polygon, Polygon) else Polygon(polygon)
         a = np.zeros(self.Z)
-        for e, L in zip(P.edges, P.edge_lengths):
-            j, forward = self._slot(e)
-            if j < 0:
-                raise InvalidInputError("polygon has an edge orientation not in the family")
-            if forward:
+        idx, forward = match_orientations(P.edges, self._phi)
+        if np.any(idx < 0):
+            raise InvalidInputError("polygon has an edge orientation not in the family")
+        for j, f, L in zip(idx, forward, P.edge_lengths):
+            if f:
                 a[j] += L
         return _ro(a)
 
     def _slot(self, e) -> tuple:
-        """(orientation index, whether ``e`` points along ``phi_j``) of an edge vector."""
-        ang = math.atan2(e[1], e[0])
-        diff = np.remainder(ang - self._phi + math.pi, 2 * math.pi) - math.pi  # in [-pi, pi)
-        line = np.abs(np.remainder(diff + math.pi / 2, math.pi) - math.pi / 2)
-        j = int(np.argmin(line))
-        if line[j] > 1e3 * ANGLE_TOL:
-            return -1, False
-        return j, bool(abs(diff[j]) < math.pi / 2)
+        """(orientation index, whether ``e`` points along ``phi_j``) of an edge vector (-1 if none)."""
+        idx, forward = match_orientations(np.asarray(e, float)[None, :], self._phi)
+        return int(idx[0]), bool(forward[0])
 
     def centrally_symmetric(self) -> Polygon:
         """The member with ``a = t / 2``: every edge has an equal parallel twin."""
@@ -214,7 +239,9 @@ class PolygonFamily:
         with np.errstate(divide="ignore", invalid="ignore"):
             s1 = (0.0 - a) / da
             s2 = (self._t - a) / da
-        pos, neg = da > 1e-15, da < -1e-15
+        # N is orthonormal and direc a unit vector, so da_j is about the sine of the
+        # angle between the chord and face j: below ANGLE_TOL the chord runs along it
+        pos, neg = da > ANGLE_TOL, da < -ANGLE_TOL
         if np.any(pos):
             lo = max(lo, float(np.max(s1[pos])))
             hi = min(hi, float(np.min(s2[pos])))
@@ -248,8 +275,7 @@ class PolygonFamily:
         uniform) for higher dimensions; ``"auto"`` uses rejection up to
         dimension 5.
         """
-        if count < 0:
-            raise InvalidInputError(f"count must be >= 0, got {count}")
+        _check_count(count)
         rng = np.random.default_rng(seed)
         k = self.dimension
         if method == "auto":
@@ -284,15 +310,26 @@ class PolygonFamily:
         return _ro(np.array(out).reshape(count, self.Z))
 
     def sample(self, count: int, seed=None, method: str = "auto") -> list:
-        """``count`` distinct member polygons drawn from the polytope."""
-        polys: list = []
+        """``count`` distinct member polygons drawn from the polytope.
+
+        Distinct means parameter vectors more than ``length_tol`` apart in
+        some coordinate: one ``a`` is one polygon up to translation (its edge
+        vectors are ``a_j u_j`` and ``-(t_j - a_j) u_j``), so this is checked
+        on the ``a`` in O(K log K).
+        """
+        _check_count(count)
         rng = np.random.default_rng(seed)
-        while len(polys) < count:
-            for a in self.sample_params(count - len(polys), seed=rng, method=method):
-                P = self.member(a)
-                if all(not _same_polygon(P, Q) for Q in polys):
-                    polys.append(P)
-        return polys
+        tol = length_tol(self.scale)
+        acc = np.zeros((0, self.Z))
+        for _ in range(100):
+            if len(acc) >= count:
+                break
+            new = self.sample_params(count - len(acc), seed=rng, method=method)
+            cand = np.vstack([acc, new])
+            acc = cand[_unique_rows(cand, tol)][:count]
+        else:  # pragma: no cover - a polytope of positive dimension has a continuum of members
+            raise InvalidInputError(f"could not draw {count} distinct members")
+        return [self.member(a) for a in acc]
 
     # -- extreme members ------------------------------------------------------------------------------
     def extreme_params(self) -> np.ndarray:
@@ -312,7 +349,7 @@ class PolygonFamily:
         for i, j in itertools.combinations(range(Z), 2):
             others = [k for k in range(Z) if k not in (i, j)]
             M = U[[i, j]].T
-            if abs(np.linalg.det(M)) < 1e-12:
+            if abs(np.linalg.det(M)) <= ANGLE_TOL:  # det = sin(phi_j - phi_i): parallel orientations
                 continue
             bits = np.array(list(itertools.product([0.0, 1.0], repeat=len(others)))).reshape(-1, len(others))
             fixed = bits * t[others]
@@ -327,9 +364,7 @@ class PolygonFamily:
         if not found:
             return _ro(np.zeros((0, Z)))
         arr = np.array(found)
-        key = np.round(arr / max(self.scale, 1e-300) / (1e3 * REL_TOL)).astype(np.int64)
-        _, idx = np.unique(key, axis=0, return_index=True)
-        return _ro(arr[np.sort(idx)])
+        return _ro(arr[_unique_rows(arr, tol)])
 
     def extreme_members(self) -> list:
         return [self.member(a) for a in self.extreme_params()]
@@ -337,20 +372,27 @@ class PolygonFamily:
     def minimal_params(self) -> np.ndarray:
         """Extreme points with every ``a_j`` in ``{0, t_j}``: the minimal polygons."""
         E = self.extreme_params()
-        tol = length_tol(self.scale) * 10
+        tol = length_tol(self.scale)
         at_bound = (np.abs(E) <= tol) | (np.abs(E - self._t) <= tol)
         return _ro(E[np.all(at_bound, axis=1)])
+
+
+def _check_count(count) -> None:
+    if count < 0:
+        raise InvalidInputError(f"count must be >= 0, got {count}")
+    if count > MAX_COUNT:
+        raise InvalidInputError(f"count {count} is above the limit of {MAX_COUNT} members per call")
 
 
 def _same_polygon(P: Polygon, Q: Polygon) -> bool:
     """Equal up to translation (within the tolerance policy)."""
     if P.n != Q.n:
         return False
-    scale = max(P.size, Q.size)
+    tol = length_tol(max(P.size, Q.size))
     a = P.vertices - P.vertices.min(axis=0)
     b = Q.vertices - Q.vertices.min(axis=0)
     for k in range(P.n):
-        if np.all(np.abs(a - np.roll(b, k, axis=0)) <= 1e3 * REL_TOL * scale):
+        if np.all(np.abs(a - np.roll(b, k, axis=0)) <= tol):
             return True
     return False
 
@@ -435,10 +477,11 @@ def _unit(v):
 def _in_cone(x, a, b) -> bool:
     """x in the cone spanned by a and b (angle less than pi)."""
     M = np.column_stack([a, b])
-    if abs(np.linalg.det(M)) < 1e-12:
+    if abs(np.linalg.det(M)) <= ANGLE_TOL:  # unit a, b: det is the sine of the cone's angle
         return False
     c = np.linalg.solve(M, x)
-    return bool(np.all(c >= -1e-12))
+    # unit x: a coefficient of -ANGLE_TOL is x outside the cone by about that angle
+    return bool(np.all(c >= -ANGLE_TOL))
 
 
 def theorem3_construction(polygon, f1: float = 0.5, f2: float = 0.5) -> Theorem3Construction:
@@ -545,7 +588,7 @@ def theorem3_construction(polygon, f1: float = 0.5, f2: float = 0.5) -> Theorem3
         w = Dsp - Ds
         Mz = np.column_stack([w, -(Ds - A)])
         Zp = None
-        if abs(np.linalg.det(Mz)) > 1e-12 * max(1.0, P.size) ** 2:
+        if abs(np.linalg.det(Mz)) > ANGLE_TOL * np.hypot(*w) * np.hypot(*(Ds - A)):  # not parallel
             st = np.linalg.solve(Mz, A - H)
             Zp = H + st[0] * w
         points = {"A": A, "C": C, "B": B, "B*": Bs, "D": D, "D*": Ds, "F'": F, "E'": Ep, "G'": G, "H'": H,
@@ -578,7 +621,8 @@ def _convex_sequence(pts: np.ndarray, scale: float) -> bool:
     q = np.array(keep)
     e = np.roll(q, -1, axis=0) - q
     e = e[np.hypot(e[:, 0], e[:, 1]) > length_tol(scale) * 10]
-    cr = e[:, 0] * np.roll(e[:, 1], -1) - e[:, 1] * np.roll(e[:, 0], -1)
     ang = np.arctan2(e[:, 1], e[:, 0])
-    turn = np.remainder(np.roll(ang, -1) - ang + 1e-12, 2 * math.pi) - 1e-12
-    return bool(np.all(cr >= -1e-9 * scale * scale) and abs(turn.sum() - 2 * math.pi) < 1e-6)
+    # turning angles in [-ANGLE_TOL, 2 pi - ANGLE_TOL): convex when every turn is a
+    # left turn of at most pi (within ANGLE_TOL) and they wind once
+    turn = np.remainder(np.roll(ang, -1) - ang + ANGLE_TOL, 2 * math.pi) - ANGLE_TOL
+    return bool(np.all(turn <= math.pi + ANGLE_TOL) and abs(turn.sum() - 2 * math.pi) <= len(e) * ANGLE_TOL)

@@ -47,9 +47,9 @@ from fractions import Fraction
 import numpy as np
 
 from .diameter import DiameterFunction, diameter_function
-from .errors import InvalidInputError, SolverError
+from .errors import GeometryError, InvalidInputError, SolverError
 from .polygon import Polygon
-from .segments import Segments, arrange, closes, is_convex_arrangement
+from .segments import Segments, are_parallel, arrange, closes, is_convex_arrangement, match_orientations
 from .tolerance import ANGLE_TOL, REL_TOL
 
 __all__ = [
@@ -118,38 +118,50 @@ def _primitive(v):
     return (v[0] // g, v[1] // g)
 
 
-def _canonical_half(v):
-    """Direction in the half-plane [0, pi) representing the line of ``v``."""
-    x, y = v
-    return (x, y) if (y > 0 or (y == 0 and x > 0)) else (-x, -y)
-
-
 def problem_from_polygon(polygon) -> Segments:
     """The vectors ``t_j u_j`` of a polygon's diameter function.
 
     For a polygon with integer vertices the vectors are exact integers: the
-    edge vectors of each line orientation (both directions) summed after
-    turning them into the half-plane ``[0, pi)``. Otherwise the exact pieces of
-    :func:`~shapediam.diameter.diameter_function` give them in floats.
+    edge vectors of each transition orientation of
+    :func:`~shapediam.diameter.diameter_function` (both directions) summed
+    after turning them to point along ``phi_j``. Edges are assigned
+    to orientations by the tolerance policy (the same classes as ``d``), so
+    the exact and the floating-point readings of the part never disagree on
+    how many orientations there are. Otherwise the exact pieces of ``d``
+    give the vectors in floats.
+
+    Raises
+    ------
+    GeometryError
+        If an edge of an integer polygon lies along no transition of ``d``
+        (it is shorter than REL_TOL of the part's size, or its orientation is
+        within ANGLE_TOL of another one's without being merged with it):
+        then the exact vertices and the diameter function describe different
+        polygons and neither reading can be trusted.
     """
     P = polygon if isinstance(polygon, Polygon) else Polygon(polygon)
     V = P.vertices
+    d = diameter_function(P)
     if np.all(np.abs(V) < 2**52) and np.all(V == np.round(V)):
         pts = [(int(x), int(y)) for x, y in V]
         n = len(pts)
-        groups: dict = {}
-        order: list = []
-        for i in range(n):
-            e = (pts[(i + 1) % n][0] - pts[i][0], pts[(i + 1) % n][1] - pts[i][1])
-            h = _canonical_half(e)
-            key = _primitive(h)
-            if key not in groups:
-                groups[key] = [0, 0]
-                order.append(key)
-            groups[key][0] += h[0]
-            groups[key][1] += h[1]
-        return Segments([tuple(groups[k]) for k in order])
-    return problem_from_diameter(diameter_function(P))
+        edges = [(pts[(i + 1) % n][0] - pts[i][0], pts[(i + 1) % n][1] - pts[i][1]) for i in range(n)]
+        idx, forward = match_orientations(np.array(edges, float), d.transitions)
+        if np.any(idx < 0) or len(set(idx.tolist())) != d.Z:
+            raise GeometryError(
+                f"the part's {n} integer edges do not fall into the {d.Z} transition orientations of its "
+                "diameter function: some edge is shorter than REL_TOL of the part's size or within ANGLE_TOL "
+                "of another orientation (the tolerance policy); scale the part up or remove the near-degenerate "
+                "vertex")
+        groups = [[0, 0] for _ in range(d.Z)]
+        for e, j, f in zip(edges, idx, forward):
+            # turned to point along phi_j (not into [0, pi): an edge a hair below
+            # the x axis belongs with the horizontal ones)
+            h = e if f else (-e[0], -e[1])
+            groups[j][0] += h[0]
+            groups[j][1] += h[1]
+        return Segments([tuple(g) for g in groups])
+    return problem_from_diameter(d)
 
 
 # -- verification ------------------------------------------------------------------------
@@ -208,8 +220,8 @@ def _brute(seg: Segments, all_solutions: bool, time_limit: float | None) -> Mini
                 if not all_solutions:
                     break
         return _finish(seg, sols, all_solutions, "brute", True)
-    vec = arr if arr is not None else seg.array
-    tol = seg.closure_tol
+    vec = arr if arr is not None else seg.normalized
+    tol = seg.normalized_closure_tol
     low_sums = _subset_sums(vec[1:1 + low]) + vec[0]
     high_vec = vec[1 + low:]
     hs = np.zeros(vec.shape[1], dtype=vec.dtype)
@@ -250,7 +262,7 @@ def _mitm(seg: Segments, all_solutions: bool, time_limit: float | None) -> Minim
     arr = _as_int_array(seg)
     if seg.exact and arr is None:
         return _mitm_python(seg, m1, all_solutions)
-    vec = arr if arr is not None else seg.array
+    vec = arr if arr is not None else seg.normalized  # unit-sized floats: no overflow in the sums
     A = _subset_sums(vec[1:m1]) + vec[0]  # (2^(m1-1), 2)
     B = -_subset_sums(vec[m1:])  # need A == B
     pairs = []
@@ -288,7 +300,7 @@ def _mitm(seg: Segments, all_solutions: bool, time_limit: float | None) -> Minim
             if pairs and not all_solutions:
                 break
     else:
-        tol = seg.closure_tol
+        tol = seg.normalized_closure_tol
         w = np.array([math.cos(1.0), math.sin(1.0)])
         pa, pb = A @ w, B @ w
         ob = np.argsort(pb, kind="stable")
@@ -346,16 +358,14 @@ def _milp(seg: Segments, all_solutions: bool, time_limit: float | None, max_reje
     n = seg.n
     if n == 1:
         return MinimalResult(False, (), "milp", True)
-    V = seg.array
-    s = float(np.abs(V).max())
-    Vn = V / s  # rows scaled to unit size: the solver's tolerances are relative
+    Vn = seg.normalized  # rows scaled to unit size (exact int division for ints): tolerances are relative
     z = cp.Variable(n, boolean=True)
     eps = 2 * z - 1
     cons = [z[0] == 1]
     if seg.exact:
         cons.append(Vn.T @ eps == 0)
     else:
-        tol = seg.closure_tol / s
+        tol = seg.normalized_closure_tol
         cons += [Vn.T @ eps <= tol, Vn.T @ eps >= -tol]
     cuts = []
     sols: list = []
@@ -525,7 +535,9 @@ def minimal_polygons(part, all_solutions: bool = False, method: str = "mitm",
         # a part without parallel edges is itself minimal: read its signs off its edges (checked)
         own = _own_signs(seg, P)
         if own is not None and _check(seg, own):
-            res = MinimalResult(True, (own,), method, True, 0, {"shortcut": "the part itself"})
+            # no search ran: say so rather than name the requested method
+            res = MinimalResult(True, (own,), "part-itself", True, 0,
+                                {"shortcut": "the part itself", "requested": method})
     if res is None:
         res = closing_signs(seg, method, all_solutions, time_limit)
     polys = tuple(polygon_from_signs(seg, s) for s in res.solutions)
@@ -536,15 +548,14 @@ def minimal_polygons(part, all_solutions: bool = False, method: str = "mitm",
 
 
 def _own_signs(seg: Segments, P: Polygon):
-    """The sign of each orientation vector along the polygon's own edge there."""
-    E = P.edges
-    out = []
-    for v in seg.array:
-        cr = np.abs(E[:, 0] * v[1] - E[:, 1] * v[0]) / (P.edge_lengths * np.hypot(*v))
-        k = int(np.argmin(cr))
-        if cr[k] > 1e3 * ANGLE_TOL:
-            return None
-        out.append(1 if float(E[k] @ v) > 0 else -1)
+    """The sign of each orientation vector along the polygon's own edge there (None if not one edge each)."""
+    V = seg.normalized
+    idx, forward = match_orientations(P.edges, np.arctan2(V[:, 1], V[:, 0]))
+    if np.any(idx < 0) or sorted(idx.tolist()) != list(range(seg.n)):
+        return None
+    out = [0] * seg.n
+    for j, f in zip(idx, forward):
+        out[j] = 1 if f else -1
     return tuple(out)
 
 
@@ -569,11 +580,7 @@ def minimal_from_segments(segments: Segments, method: str = "mitm", all_solution
 
 def _all_parallel(seg: Segments) -> bool:
     v0 = seg.vectors[0]
-    for v in seg.vectors[1:]:
-        cr = v0[0] * v[1] - v0[1] * v[0]
-        if (cr != 0) if seg.exact else abs(cr) > 1e-12 * math.hypot(*v0) * math.hypot(*v):
-            return False
-    return True
+    return all(are_parallel(v0, v, seg.exact) for v in seg.vectors[1:])
 
 
 # -- congruence and Theorem 4 ---------------------------------------------------------------
@@ -600,8 +607,8 @@ def are_congruent(P, Q, reflections: bool = False) -> bool:
     for R in cands:
         lq, tq = sig(R)
         for k in range(P.n):
-            if (np.all(np.abs(lp - np.roll(lq, k)) <= REL_TOL * scale * 10)
-                    and np.all(np.abs(tp - np.roll(tq, k)) <= ANGLE_TOL * 10)):
+            if (np.all(np.abs(lp - np.roll(lq, k)) <= REL_TOL * scale)
+                    and np.all(np.abs(tp - np.roll(tq, k)) <= ANGLE_TOL)):
                 return True
     return False
 

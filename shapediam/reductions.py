@@ -45,7 +45,8 @@ from .errors import InvalidInputError
 from .minimal import closing_signs, minimal_polygons
 from .polygon import Polygon
 from .tolerance import ANGLE_TOL
-from .segments import Arrangement, Segments, arrange, convexify, is_convex_arrangement, is_simple_arrangement
+from .segments import (Arrangement, Segments, arrange, convexify, is_convex_arrangement, is_simple_arrangement,
+                       match_orientations)
 
 __all__ = [
     "check_numbers",
@@ -407,17 +408,20 @@ def mpfs_certificate_from_mpfd(seg: Segments, polygon) -> Arrangement:
     travel gives the segment's sign.
     """
     P = polygon if isinstance(polygon, Polygon) else Polygon(polygon)
-    V = seg.array
-    ori = np.remainder(np.arctan2(V[:, 1], V[:, 0]), math.pi)
+    V = seg.normalized
+    idx, forward = match_orientations(P.edges, np.arctan2(V[:, 1], V[:, 0]))
+    if np.any(idx < 0):
+        raise InvalidInputError("not an MPFD certificate: an edge lies along no segment's orientation")
+    if sorted(idx.tolist()) != list(range(seg.n)):
+        # two edges on one orientation would overwrite each other's sign
+        raise InvalidInputError("not an MPFD certificate: the edges do not use each segment exactly once")
     signs = [0] * seg.n
-    for e in P.edges:
-        o = math.atan2(e[1], e[0]) % math.pi
-        diff = np.abs(np.remainder(ori - o + math.pi / 2, math.pi) - math.pi / 2)
-        i = int(np.argmin(diff))
-        signs[i] = 1 if float(np.dot(e, V[i])) > 0 else -1
-    if 0 in signs:
-        raise InvalidInputError("the polygon does not use every segment")
-    return arrange(seg, signs)
+    for i, f in zip(idx, forward):
+        signs[i] = 1 if f else -1
+    try:
+        return arrange(seg, signs)
+    except InvalidInputError:
+        raise InvalidInputError("not an MPFD certificate: the signed segments do not close") from None
 
 
 def solve_mpfd(d: DiameterFunction, method: str = "mitm"):

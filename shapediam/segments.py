@@ -27,10 +27,12 @@ from functools import cmp_to_key
 import numpy as np
 
 from .errors import FileFormatError, GeometryError, InvalidInputError
-from .tolerance import REL_TOL
+from .tolerance import ANGLE_TOL, REL_TOL, angles_close, orientations_close
 
 __all__ = [
     "Segments",
+    "are_parallel",
+    "match_orientations",
     "Arrangement",
     "parse_segments",
     "direction_key",
@@ -85,13 +87,18 @@ class Segments:
             if len(r) != 2 or not all(isinstance(c, (int, float, np.integer, np.floating)) and not isinstance(c, bool)
                                       for c in r):
                 raise GeometryError(f"segment {i} must be a pair of numbers, got {list(r)}")
-            if not all(math.isfinite(float(c)) for c in r):
+            # Python ints are finite however large; float() of a huge one would overflow
+            if not all(isinstance(c, (int, np.integer)) or math.isfinite(float(c)) for c in r):
                 raise GeometryError(f"segment {i} has a non-finite coordinate: {list(r)}")
         exact = all(_is_int_like(c if not isinstance(c, np.generic) else c.item()) for r in rows for c in r)
         if exact:
             rows = [(int(r[0]), int(r[1])) for r in rows]
         else:
-            rows = [(float(r[0]), float(r[1])) for r in rows]
+            try:
+                rows = [(float(r[0]), float(r[1])) for r in rows]
+            except OverflowError:
+                raise GeometryError("a segment mixes floats with an integer too large for a float; "
+                                    "give all-integer vectors (kept exact) or floats") from None
         for i, (x, y) in enumerate(rows):
             if x == 0 and y == 0:
                 raise GeometryError(f"segment {i} has zero length")
@@ -105,7 +112,10 @@ class Segments:
         for i, p in enumerate(pairs):
             if len(p) != 2:
                 raise GeometryError(f"segment {i} must be [length, angle]")
-            length, ang = float(p[0]), float(p[1])
+            try:
+                length, ang = float(p[0]), float(p[1])
+            except OverflowError:
+                raise GeometryError(f"segment {i}: length or angle too large for a float") from None
             if not (math.isfinite(length) and math.isfinite(ang)) or length <= 0:
                 raise GeometryError(f"segment {i}: length must be positive and finite, angle finite; got {list(p)}")
             rows.append((length * math.cos(ang), length * math.sin(ang)))
@@ -120,36 +130,120 @@ class Segments:
 
     @property
     def array(self) -> np.ndarray:
-        """``(n, 2)`` float copy (for plotting and float solvers)."""
-        return np.array(self.vectors, dtype=float)
+        """``(n, 2)`` float copy (for plotting); integers too large for a float raise GeometryError."""
+        try:
+            return np.array([[float(x), float(y)] for x, y in self.vectors], dtype=float)
+        except OverflowError:
+            raise GeometryError("segment coordinates too large for floating point") from None
+
+    @property
+    def norm_scale(self):
+        """Largest ``max(|dx|, |dy|)`` over the segments (an int for exact segments).
+
+        Float solvers and predicates work on ``vectors / norm_scale`` (entries
+        in [-1, 1]) so that neither squares nor sums of 1e200-sized or
+        1e-170-sized coordinates overflow or underflow.
+        """
+        return max(max(abs(x), abs(y)) for x, y in self.vectors)
+
+    @property
+    def normalized(self) -> np.ndarray:
+        """``(n, 2)`` float: ``vectors / norm_scale`` (exact integer division, then rounded)."""
+        m = self.norm_scale
+        out = np.array([[x / m, y / m] for x, y in self.vectors], dtype=float)
+        out.setflags(write=False)
+        return out
 
     @property
     def scale(self) -> float:
-        """Sum of the segment lengths: the length scale of float tolerances."""
-        return float(sum(math.hypot(float(x), float(y)) for x, y in self.vectors))
+        """Sum of the segment lengths: the length scale of float tolerances (inf if beyond a float)."""
+        V = self.normalized
+        try:  # Python float product: overflows to inf quietly
+            return float(np.hypot(V[:, 0], V[:, 1]).sum()) * float(self.norm_scale)
+        except OverflowError:  # an int beyond a float
+            return math.inf
 
     @property
     def closure_tol(self) -> float:
         """Largest float residual |sum eps_i v_i| still counted as closed."""
         return 0.0 if self.exact else REL_TOL * self.scale
 
+    @property
+    def normalized_closure_tol(self) -> float:
+        """``closure_tol`` in the units of :attr:`normalized`."""
+        if self.exact:
+            return 0.0
+        V = self.normalized
+        return REL_TOL * float(np.hypot(V[:, 0], V[:, 1]).sum())
+
     def has_parallel_pair(self) -> bool:
-        """Whether two segments are parallel (MPFS forbids it)."""
-        for i in range(self.n):
-            for j in range(i + 1, self.n):
-                if _parallel(self.vectors[i], self.vectors[j], self.exact):
-                    return True
-        return False
+        """Whether two segments are parallel (MPFS forbids it): exactly, or within ANGLE_TOL for floats."""
+        if self.exact:
+            keys = {_line_key(v) for v in self.vectors}
+            return len(keys) < self.n
+        ori = np.sort(_orientations(self.normalized))
+        gaps = np.diff(np.append(ori, ori[0] + math.pi))
+        return bool(self.n > 1 and np.min(gaps) <= ANGLE_TOL)
 
     def to_json(self) -> dict:
         return {"vectors": [list(v) for v in self.vectors]}
 
 
-def _parallel(u, v, exact: bool) -> bool:
-    cr = u[0] * v[1] - u[1] * v[0]
+def _line_key(v):
+    g = math.gcd(abs(v[0]), abs(v[1]))
+    x, y = v[0] // g, v[1] // g
+    return (x, y) if (y > 0 or (y == 0 and x > 0)) else (-x, -y)
+
+
+def _orientations(V) -> np.ndarray:
+    V = np.asarray(V, float)
+    return np.remainder(np.arctan2(V[:, 1], V[:, 0]), math.pi)
+
+
+def are_parallel(u, v, exact: bool) -> bool:
+    """Parallel (or antiparallel): exact cross product for integers, else the policy's ANGLE_TOL.
+
+    The float test compares orientations (``atan2``, which is scale free),
+    never the cross product, which overflows for 1e200-sized vectors and
+    underflows for 1e-170-sized ones.
+    """
     if exact:
-        return cr == 0
-    return abs(cr) <= 1e-12 * math.hypot(*u) * math.hypot(*v)
+        return u[0] * v[1] - u[1] * v[0] == 0
+    return bool(orientations_close(math.atan2(u[1], u[0]), math.atan2(v[1], v[0])))
+
+
+_parallel = are_parallel
+
+
+def match_orientations(vectors, phi) -> tuple:
+    """Which orientation of ``phi`` each vector lies along, and in which direction.
+
+    The one edge-to-orientation matcher of the package (family parameters,
+    a part's own signs, MPFD -> MPFS certificates).
+
+    Parameters
+    ----------
+    vectors : (m, 2) float
+    phi : (Z,) float
+        Line orientations (radians); distinct by more than ``2 ANGLE_TOL``.
+
+    Returns
+    -------
+    index : (m,) int
+        The orientation within ANGLE_TOL of each vector's line, ``-1`` if none.
+    forward : (m,) bool
+        Whether the vector points along ``phi_j`` (rather than ``phi_j + pi``).
+    """
+    V = np.asarray(vectors, float).reshape(-1, 2)
+    phi = np.asarray(phi, float).reshape(-1)
+    ang = np.arctan2(V[:, 1], V[:, 0])
+    diff = np.remainder(ang[:, None] - phi[None, :] + math.pi, 2 * math.pi) - math.pi  # (m, Z) in [-pi, pi)
+    line = np.abs(np.remainder(diff + math.pi / 2, math.pi) - math.pi / 2)
+    close = line <= ANGLE_TOL
+    index = np.where(close.any(axis=1), np.argmin(line, axis=1), -1)
+    rows = np.arange(len(V))
+    forward = np.abs(diff[rows, np.maximum(index, 0)]) < math.pi / 2
+    return index.astype(int), forward & (index >= 0)
 
 
 def parse_segments(data, source: str = "segments file") -> Segments:
@@ -236,11 +330,13 @@ def _vertices_from(vectors, exact: bool) -> tuple:
 
 def closes(segments: Segments, signs) -> bool:
     """``sum signs_i v_i == 0`` (exactly for integer segments)."""
-    sx = sum(s * v[0] for s, v in zip(signs, segments.vectors))
-    sy = sum(s * v[1] for s, v in zip(signs, segments.vectors))
     if segments.exact:
+        sx = sum(s * v[0] for s, v in zip(signs, segments.vectors))
+        sy = sum(s * v[1] for s, v in zip(signs, segments.vectors))
         return sx == 0 and sy == 0
-    return math.hypot(sx, sy) <= segments.closure_tol
+    # normalized units: sums of 1e308-sized floats would overflow
+    sx, sy = np.asarray(signs, float) @ segments.normalized
+    return math.hypot(sx, sy) <= segments.normalized_closure_tol
 
 
 def arrange(segments: Segments, signs) -> Arrangement:
@@ -278,7 +374,8 @@ def _vertices_consistent(segments: Segments, arr: Arrangement) -> bool:
     exp = [(base[0] + p[0], base[1] + p[1]) for p in _vertices_from(vec, segments.exact)]
     if segments.exact:
         return all(tuple(a) == tuple(b) for a, b in zip(exp, arr.vertices))
-    tol = max(segments.closure_tol, REL_TOL)
+    # relative to the part and to how far it was translated (rounding of the offset)
+    tol = REL_TOL * (segments.scale + math.hypot(*base))
     return all(math.hypot(a[0] - b[0], a[1] - b[1]) <= tol for a, b in zip(exp, arr.vertices))
 
 
@@ -299,7 +396,7 @@ def is_convex_arrangement(segments: Segments, arr: Arrangement) -> bool:
         def cmp(u, v):
             a = math.atan2(u[1], u[0]) % (2 * math.pi)
             b = math.atan2(v[1], v[0]) % (2 * math.pi)
-            return 0 if abs(a - b) <= 1e-12 else (-1 if a < b else 1)
+            return 0 if angles_close(a, b) else (-1 if a < b else 1)
     descents = sum(1 for i in range(n) if cmp(vec[i], vec[(i + 1) % n]) > 0)
     if descents != 1:
         return False
@@ -310,8 +407,8 @@ def _orient(a, b, c):
     return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
 
 
-def _sign(x, exact: bool, scale: float = 1.0) -> int:
-    if not exact and abs(x) <= 1e-12 * scale * scale:
+def _sign(x, exact: bool, tol: float = 0.0) -> int:
+    if not exact and abs(x) <= tol:
         return 0
     return (x > 0) - (x < 0)
 
@@ -320,11 +417,16 @@ def _on_segment(p, q, r) -> bool:
     return min(p[0], r[0]) <= q[0] <= max(p[0], r[0]) and min(p[1], r[1]) <= q[1] <= max(p[1], r[1])
 
 
-def _segments_intersect(p1, p2, q1, q2, exact: bool, scale: float) -> bool:
-    d1 = _sign(_orient(q1, q2, p1), exact, scale)
-    d2 = _sign(_orient(q1, q2, p2), exact, scale)
-    d3 = _sign(_orient(p1, p2, q1), exact, scale)
-    d4 = _sign(_orient(p1, p2, q2), exact, scale)
+def _segments_intersect(p1, p2, q1, q2, exact: bool) -> bool:
+    # float points are in units of the perimeter: a point within REL_TOL of a
+    # line (|orient| <= REL_TOL * |chord|) is on it
+    def side(a, b, c):
+        return _sign(_orient(a, b, c), exact, REL_TOL * math.hypot(b[0] - a[0], b[1] - a[1]))
+
+    d1 = side(q1, q2, p1)
+    d2 = side(q1, q2, p2)
+    d3 = side(p1, p2, q1)
+    d4 = side(p1, p2, q2)
     if d1 * d2 < 0 and d3 * d4 < 0:
         return True
     return ((d1 == 0 and _on_segment(q1, p1, q2)) or (d2 == 0 and _on_segment(q1, p2, q2))
@@ -345,8 +447,10 @@ def is_simple_arrangement(segments: Segments, arr: Arrangement) -> bool:
     if n < 3:
         return False
     pts = list(arr.vertices)
+    if not segments.exact:  # units of the perimeter: no overflow in the orientation products
+        o, s = pts[0], segments.scale
+        pts = [((p[0] - o[0]) / s, (p[1] - o[1]) / s) for p in pts]
     ends = [(pts[i], pts[(i + 1) % n]) for i in range(n)]
-    scale = segments.scale
     for i in range(n):
         u, v = vec[i], vec[(i + 1) % n]
         # consecutive: fold-back means antiparallel
@@ -355,11 +459,12 @@ def is_simple_arrangement(segments: Segments, arr: Arrangement) -> bool:
         for j in range(i + 2, n):
             if i == 0 and j == n - 1:
                 continue
-            if _segments_intersect(*ends[i], *ends[j], segments.exact, scale):
+            if _segments_intersect(*ends[i], *ends[j], segments.exact):
                 return False
     # a closed non-self-intersecting chain of >= 3 segments with area
     area2 = sum(pts[i][0] * pts[(i + 1) % n][1] - pts[(i + 1) % n][0] * pts[i][1] for i in range(n))
-    return _sign(area2, segments.exact, scale) != 0
+    # perimeter 1: twice the area is about the width; zero when below REL_TOL
+    return _sign(area2, segments.exact, REL_TOL) != 0
 
 
 def convexify(segments: Segments, arr: Arrangement) -> Arrangement:

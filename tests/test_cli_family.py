@@ -59,3 +59,10 @@ def test_parallelogram_exits_2_saying_so(tmp_path, capsys):
 def test_bad_options_exit_2(parts_file, capsys, opts):
     code, out, err = run(["family", str(parts_file)] + opts, capsys)
     assert code == 2 and out == "" and len(err.strip().splitlines()) == 1
+
+
+def test_count_above_the_cap_exits_2_naming_it(parts_file, capsys):
+    from shapediam.family import MAX_COUNT
+
+    code, out, err = run(["family", str(parts_file), "--count", "99999999999999999999"], capsys)
+    assert code == 2 and out == "" and str(MAX_COUNT) in err and len(err.strip().splitlines()) == 1

@@ -101,3 +101,33 @@ def test_milp_banner_never_reaches_stdout(parts_file):
                        capture_output=True, text=True)
     assert r.returncode == 0
     json.loads(r.stdout)  # pure JSON
+
+
+def test_segments_beyond_float_range_and_tiny_ones(tmp_path, capsys):
+    f = tmp_path / "big.json"
+    f.write_text(json.dumps({"vectors": [[1, 0], [10**400, 1], [0, 1]]}))
+    code, out, err = run(["minimal", "--segments", str(f), "--method", "brute"], capsys)
+    assert code == 0 and json.loads(out)["exists"] is False and json.loads(out)["certified"] is True
+    for size in (1e200, 1e-170):
+        g = tmp_path / "tri.json"
+        g.write_text(json.dumps({"segments": [[size, 0], [size, 2.0943951023931953], [size, 4.1887902047863905]]}))
+        code, out, err = run(["minimal", "--segments", str(g), "--method", "mitm"], capsys)
+        assert code == 0 and err == "" and json.loads(out)["exists"] is True
+
+
+def test_method_says_when_no_search_ran(parts_file, capsys):
+    code, out, _ = run(["minimal", str(parts_file), "--method", "milp"], capsys)
+    recs = json.loads(out)
+    assert recs[0]["method"] == "part-itself"  # the hexagon has no parallel edges
+    assert recs[1]["method"] == "milp"
+
+
+def test_timeout_exits_2_with_one_line(tmp_path, capsys):
+    import numpy as np
+
+    rng = np.random.default_rng(1)
+    f = tmp_path / "hard.json"  # 2^29 sign choices: far beyond the limit for brute force
+    f.write_text(json.dumps({"vectors": [[1, 3 * int(x) + 1] for x in rng.integers(2**40, 2**41, 30)]}))
+    code, out, err = run(["minimal", "--segments", str(f), "--method", "brute", "--timeout", "0.5"], capsys)
+    assert code == 2 and out == "" and "limit" in err and len(err.strip().splitlines()) == 1
+    assert run(["minimal", "--segments", str(f), "--timeout", "-1"], capsys)[0] == 2

@@ -205,5 +205,42 @@ def test_arbitrary_choice_of_F_and_E_can_fail():
     # compensating split of AD* / DC would need more than the edge's length
     c = theorem3_construction(Polygon(shapes.HOUSE), 0.3, 0.6)
     assert not c.feasible and c.polygon is None
-    over = [k for k, s in c.moved.items() if s > 0 and k in ("AD*", "CD")]
+    # the compensating cut asked of AD* or DC exceeds that edge's own length
+    P = Polygon(shapes.HOUSE)
+    length = {k: float(np.hypot(*v)) for k, v in c.edges.items()}
+    over = [k for k in ("AD*", "CD") if c.moved[k] > length[k] + length_tol(P.size)]
     assert over
+
+
+def test_unique_rows_drops_exactly_the_near_duplicates():
+    from shapediam.family import _unique_rows
+
+    rng = np.random.default_rng(0)
+    a = rng.uniform(0, 1, (500, 4))
+    tol = 1e-9
+    dup = a[[3, 10, 499]] + tol / 3  # within tol of rows 3, 10, 499
+    far = a[[5]] + 10 * tol
+    keep = _unique_rows(np.vstack([a, dup, far]), tol)
+    assert list(keep) == list(range(500)) + [503]
+
+
+def test_many_members_are_distinct_and_checked_in_n_log_n():
+    fam = PolygonFamily.from_polygon(Polygon(shapes.HOUSE))
+    polys = fam.sample(2000, seed=1)
+    assert len(polys) == 2000
+    A = np.array([fam.params_of(Q) for Q in polys])
+    diff = np.abs(A[:, None, :] - A[None, :, :]).max(axis=2)
+    np.fill_diagonal(diff, np.inf)
+    assert diff.min() > length_tol(fam.scale)
+    assert distinct_polygons(polys[:50])
+
+
+def test_count_is_capped():
+    from shapediam.errors import InvalidInputError
+    from shapediam.family import MAX_COUNT
+
+    fam = PolygonFamily.from_polygon(Polygon(shapes.HOUSE))
+    with pytest.raises(InvalidInputError, match=str(MAX_COUNT)):
+        fam.sample(MAX_COUNT + 1)
+    with pytest.raises(InvalidInputError, match=str(MAX_COUNT)):
+        fam.sample_params(10**20)

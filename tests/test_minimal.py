@@ -103,12 +103,14 @@ def test_milp_never_says_yes_wrongly_on_numbers_near_2_pow_50():
     k = 14
     a = [3 * int(x) + 1 for x in rng.integers(2**48, 2**49, k - 1)] + [3 * int(rng.integers(2**48, 2**49)) + 2]
     seg = Segments([(1, x) for x in a])
+    assert not closing_signs(seg, "mitm").exists
     try:
         r = closing_signs(seg, "milp", time_limit=60)
-    except SolverError:
-        return  # gave up after too many wrong candidates: never a wrong "yes"
-    assert not r.exists and not r.certified
-    assert not closing_signs(seg, "mitm").exists
+    except SolverError as exc:
+        # allowed only as the cut-off loop giving up on wrong candidates: never a wrong "yes"
+        assert "do not close exactly" in str(exc)
+    else:
+        assert not r.exists and not r.certified
 
 
 def test_unchecked_signs_are_never_returned():
@@ -177,3 +179,92 @@ def test_a_part_without_parallel_edges_answers_at_once_even_when_large():
     r = minimal_polygons(P)
     assert r.exists and r.result.info.get("shortcut") and is_minimal_polygon(r.polygons[0], diameter_function(P))
     assert are_congruent(r.polygons[0], P)
+
+
+# -- scale, huge integers and the tolerance policy (review of issue 3) -------------------------------
+@pytest.mark.parametrize("size", [1e-170, 1.0, 1e200, 1e308])
+@pytest.mark.parametrize("method", METHODS)
+def test_equilateral_triangle_of_any_size_is_found(size, method):
+    # cross products of 1e200-sized vectors overflow and 1e-170-sized ones
+    # underflow: a test on them would call the three sides parallel and say "no"
+    import warnings
+
+    seg = Segments.from_length_angle([[size, 0.0], [size, 2 * np.pi / 3], [size, 4 * np.pi / 3]])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", RuntimeWarning)
+        res, arrs = minimal_from_segments(seg, method=method)
+    assert res.exists and res.certified and len(arrs) == 1
+    assert is_convex_arrangement(seg, arrs[0])
+    assert not seg.has_parallel_pair()
+
+
+def test_parallel_means_within_angle_tol_everywhere():
+    from shapediam.tolerance import ANGLE_TOL
+
+    for gap, parallel in [(ANGLE_TOL / 100, True), (ANGLE_TOL / 2, True), (ANGLE_TOL * 100, False)]:
+        seg = Segments([(1.0, 0.0), (np.cos(gap), np.sin(gap)), (0.3, 1.0)])
+        assert seg.has_parallel_pair() is parallel
+
+
+def test_integers_beyond_a_float_are_kept_exact():
+    big = 10**400
+    seg = Segments([(1, 0), (big, 0), (-big - 1, 0), (0, 1), (0, -1)])
+    assert seg.exact and seg.scale == float("inf")
+    for m in METHODS:
+        res, arrs = minimal_from_segments(seg, method=m)
+        assert res.exists and is_convex_arrangement(seg, arrs[0])
+    no = Segments([(1, 0), (big, 1), (0, 1)])
+    assert not minimal_from_segments(no, method="mitm")[0].exists
+    assert not minimal_from_segments(no, method="brute")[0].exists
+
+
+def test_huge_integer_mixed_with_floats_is_a_geometry_error():
+    from shapediam.errors import GeometryError
+
+    with pytest.raises(GeometryError, match="too large"):
+        Segments([(1.5, 0), (10**400, 1), (0, 1)])
+
+
+def test_exact_and_float_readings_of_nearly_parallel_edges_agree():
+    # edges 2e-13 rad from the axes: the policy merges them with the axis-parallel
+    # edges; the exact vectors must be grouped the same way (not by exact direction)
+    B = 2**45
+    P = Polygon([[0, 0], [B, 1], [B, B], [0, B], [-7, 3]])
+    d = diameter_function(P)
+    seg = problem_from_polygon(P)
+    assert seg.exact and seg.n == d.Z
+    V = seg.array
+    assert np.allclose(np.hypot(V[:, 0], V[:, 1]), d.perimeters, rtol=1e-12)
+    r = minimal_polygons(P, method="brute")
+    assert not r.exists and r.result.certified  # two orientations: a parallelogram's d
+
+
+def test_shortcut_is_reported_as_such():
+    P, _ = theorem4_pair()
+    r = minimal_polygons(P, method="milp")
+    assert r.exists and r.result.method == "part-itself"
+    r = minimal_polygons(P, method="milp", all_solutions=True)
+    assert r.result.method == "milp"
+
+
+def test_three_methods_agree_with_entries_near_2_pow_40():
+    # planted yes instances and near misses (one coordinate off by 1) with
+    # entries far beyond what a float closure test or solver tolerance resolves
+    rng = np.random.default_rng(40)
+    for trial in range(12):
+        n = int(rng.integers(4, 10))
+        V = [tuple(int(x) for x in rng.integers(-2**40, 2**40, 2)) for _ in range(n - 1)]
+        eps = rng.choice([-1, 1], n - 1)
+        last = [-sum(int(e) * v[k] for e, v in zip(eps, V)) for k in range(2)]
+        yes = trial % 2 == 0
+        if not yes:
+            last[0] += 1
+        seg = Segments(V + [tuple(last)])
+        answers = {m: closing_signs(seg, m) for m in METHODS}
+        assert answers["brute"].exists is yes and answers["mitm"].exists is yes
+        assert answers["milp"].exists is yes  # a "yes" was checked exactly; a "no" must agree too
+        for r in answers.values():
+            for sgn in r.solutions:
+                assert sum(e * v[0] for e, v in zip(sgn, seg.vectors)) == 0
+        alls = {m: set(closing_signs(seg, m, all_solutions=True).solutions) for m in ("brute", "mitm")}
+        assert alls["brute"] == alls["mitm"]

@@ -245,3 +245,26 @@ def test_hard_instances_have_the_planted_answer():
         assert is_equalset_instance(a) and is_equi_partition(a, S) and min(a) > 0
         b, none = hard_equalset_instance(n, False, seed=n)
         assert none is None and is_equalset_instance(b) and solve_equalset_partition(b) is None
+
+
+def test_mpfd_certificate_map_rejects_polygons_that_are_not_certificates():
+    from shapediam import Polygon
+    from shapediam.reductions import mpfs_certificate_from_mpfd
+
+    seg = Segments([(2, 0), (-1, 2), (-1, -2)])
+    good = mpfs_certificate_from_mpfd(seg, Polygon([[0, 0], [2, 0], [1, 2]]))
+    assert is_convex_arrangement(seg, good)
+    with pytest.raises(InvalidInputError, match="no segment"):  # an edge along no segment
+        mpfs_certificate_from_mpfd(seg, Polygon([[0, 0], [2, 0], [2, 1], [0, 1]]))
+    with pytest.raises(InvalidInputError, match="exactly once"):  # two edges on one orientation
+        mpfs_certificate_from_mpfd(Segments([(2, 0), (0, 2), (1, 1)]), Polygon([[0, 0], [2, 0], [2, 2], [0, 2]]))
+
+
+def test_float_mpfs_refuses_segments_parallel_under_the_policy():
+    from shapediam.reductions import mpfs_to_mpfd, solve_mpfs
+
+    seg = Segments([(1.0, 0.0), (1.0, 1e-11), (-2.0, -1e-11)])
+    with pytest.raises(InvalidInputError, match="parallel"):
+        solve_mpfs(seg)
+    with pytest.raises(InvalidInputError, match="parallel"):
+        mpfs_to_mpfd(seg)

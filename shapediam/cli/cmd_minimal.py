@@ -9,6 +9,19 @@ from ..segments import parse_segments
 from ._common import add_output_option, emit
 
 
+def positive_float(text: str) -> float:
+    import argparse
+    import math
+
+    try:
+        x = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number of seconds, got {text!r}") from None
+    if not (math.isfinite(x) and x > 0):
+        raise argparse.ArgumentTypeError(f"expected a positive number of seconds, got {text!r}")
+    return x
+
+
 def register(sub) -> None:
     p = sub.add_parser("minimal", help="minimal polygons (no parallel edges) with a part's diameter function, "
                                        "or a convex arrangement of segments")
@@ -17,6 +30,8 @@ def register(sub) -> None:
                                                        'or {"vectors": [[dx, dy], ...]}')
     p.add_argument("--all", action="store_true", help="every minimal polygon up to translation")
     p.add_argument("--method", choices=METHODS, default="mitm", help="search method (default mitm)")
+    p.add_argument("--timeout", metavar="SECONDS", type=positive_float, default=60.0,
+                   help="give up (exit 2) when one search takes longer (default 60)")
     add_output_option(p)
     p.set_defaults(func=run)
 
@@ -26,7 +41,9 @@ def run(args) -> int:
         raise InvalidInputError("give either PARTS or --segments SEGS (exactly one)")
     if args.segments is not None:
         seg = parse_segments(read_json(args.segments, "segments file"), f"segments file {args.segments!r}")
-        res, arrs = minimal_from_segments(seg, method=args.method, all_solutions=args.all)
+        res, arrs = minimal_from_segments(seg, method=args.method, all_solutions=args.all,
+                                          time_limit=args.timeout)
+        # "method" is what decided (the requested search, or "part-itself" when the part needed none)
         rec = {"exists": bool(arrs), "vertices": arrs[0].to_list() if arrs else None,
                "signs": list(arrs[0].signs) if arrs else None, "order": list(arrs[0].order) if arrs else None,
                "exact": seg.exact, "method": res.method, "certified": res.certified}
@@ -36,7 +53,8 @@ def run(args) -> int:
         return 0
     out = []
     for part in read_parts(args.parts):
-        r = minimal_polygons(part.polygon, all_solutions=args.all, method=args.method)
+        r = minimal_polygons(part.polygon, all_solutions=args.all, method=args.method,
+                             time_limit=args.timeout)
         out.append({"name": part.name, "exists": r.exists, "polygons": [q.to_list() for q in r.polygons],
                     "method": r.result.method, "certified": r.result.certified})
     emit(out, args)
