@@ -34,7 +34,7 @@ EPS = 0.02
 SIZES = (2, 3, 4, 6, 8, 11, 16, 22)
 
 
-class _Timeout(Exception):
+class _Timeout(BaseException):
     pass
 
 
@@ -95,7 +95,7 @@ def fit(records, key: str = "sub_mean") -> dict:
 def main(quick: bool = False):
     from paper_repro.benchlib import write_results
 
-    records = run(sizes=(2, 4, 8, 16) if quick else SIZES, seeds=range(2) if quick else range(4))
+    records = run(sizes=(2, 4, 8, 16) if quick else SIZES, seeds=range(2) if quick else range(8))
     summary = {"eps": EPS, "libraries": len(records),
                "suboptimal_verified": sum(1 for r in records if r.get("sub_ok")),
                "suboptimal_timed_out": sum(1 for r in records if "sub_len" not in r),
