@@ -22,10 +22,11 @@
 # dropped. The chosen beams (Bronnimann-Goodrich with pairing by beam, checked
 # against the exact MILP) keep the quality within 10% of all beams.
 #
-# The last cell compares, on single probes of elongated random parts, BG with
-# a probe's two half-spaces paired (selecting probes) and unpaired (selecting
-# half-spaces as unrelated elements, as BG is stated), against the MILP
-# optimum: Section 7 says the unpaired sets are at worst twice as large.
+# The last cell compares, on single probes of elongated random parts, the
+# paired optimum (MILP over probes) with the unpaired optimum (MILP over the 2k
+# half-spaces as unrelated elements) and with BG run both ways. Section 7's
+# factor 2 is about optimal sizes: c paired probes are 2c feasible
+# half-spaces, so the unpaired optimum is at most 2c half-spaces.
 
 # %%
 import numpy as np
@@ -33,7 +34,7 @@ import numpy as np
 from shapediam import Polygon
 from shapediam.plotting import fast_mode, figure, save_figure, save_json, save_table
 from shapediam.probing import CoverProblem, bronnimann_goodrich, displacement_polytope, exact_milp, scanning_array
-from shapediam.probing.selection import greedy_deepest_cut
+from shapediam.probing.selection import exact_milp_unpaired, greedy_deepest_cut
 
 part = Polygon([[0, 0], [4, 0], [5, 1.5], [3.5, 3.2], [1, 3], [-0.5, 1.5]]).rotated(0.2)
 sigma, eps, direction = 0.01, 1e-3, 0.0
@@ -77,8 +78,8 @@ import math  # noqa: E402
 from shapediam.probing import initial_probes  # noqa: E402
 
 cmp_rows = []
-for n in ((16, 64) if fast_mode() else (16, 32, 64, 128)):
-    for seed in range(2 if fast_mode() else 4):
+for n in ((16, 32) if fast_mode() else (16, 32, 64)):
+    for seed in range(1 if fast_mode() else 4):
         rng = np.random.default_rng(seed)
         t = np.sort(rng.uniform(0, 2 * math.pi, n))
         P = Polygon(np.column_stack([4 * np.cos(t), np.sin(t)]))
@@ -88,19 +89,23 @@ for n in ((16, 64) if fast_mode() else (16, 32, 64, 128)):
         paired = bronnimann_goodrich(pb, seed=seed)
         unpaired = bronnimann_goodrich(pb, seed=seed, paired=False)
         opt, _ = exact_milp(pb, time_limit=60)
-        cmp_rows.append({"n": n, "seed": seed, "optimum": opt.count, "paired": paired.count,
-                         "unpaired_probes": unpaired.count, "unpaired_halfspaces": unpaired.info["halfspaces"],
+        uopt = exact_milp_unpaired(pb, time_limit=60)
+        cmp_rows.append({"n": n, "seed": seed, "optimum": opt.count, "optimum_proven": opt.optimal,
+                         "unpaired_optimum_halfspaces": uopt.info.get("halfspaces"),
+                         "unpaired_optimum_probes": uopt.count, "unpaired_optimum_proven": uopt.optimal,
+                         "paired": paired.count, "unpaired_probes": unpaired.count,
+                         "unpaired_halfspaces": unpaired.info["halfspaces"],
+                         "unpaired_optimum/(2 x optimum)": uopt.info.get("halfspaces", 0) / (2 * opt.count),
                          "unpaired/optimum": unpaired.count / opt.count})
 fig, ax = figure(figsize=(7, 3.2))
 x = np.arange(len(cmp_rows))
-ax.bar(x - 0.27, [r["optimum"] for r in cmp_rows], 0.27, label="MILP optimum")
-ax.bar(x, [r["paired"] for r in cmp_rows], 0.27, label="BG, paired")
-ax.bar(x + 0.27, [r["unpaired_probes"] for r in cmp_rows], 0.27, label="BG, unpaired")
-ax.plot(x, [2 * r["optimum"] for r in cmp_rows], "k_", ms=14, label="2 x optimum")
+ax.bar(x - 0.27, [2 * r["optimum"] for r in cmp_rows], 0.27, label="2 x paired optimum")
+ax.bar(x, [r["unpaired_optimum_halfspaces"] for r in cmp_rows], 0.27, label="unpaired optimum")
+ax.bar(x + 0.27, [r["unpaired_halfspaces"] for r in cmp_rows], 0.27, label="BG, unpaired")
 ax.set_xticks(x, [f"n={r['n']}/{r['seed']}" for r in cmp_rows], rotation=45, fontsize=7)
-ax.set_ylabel("probes")
-ax.set_ylim(0, 13.5)
-ax.legend(fontsize=7, ncol=4, loc="upper left")
-ax.set_title("pairing the two half-spaces of a probe (ellipse parts, slack 0.1)")
+ax.set_ylabel("half-spaces")
+ax.set_ylim(0, 17)
+ax.legend(fontsize=7, ncol=3, loc="upper left")
+ax.set_title("pairing a probe's two half-spaces (ellipse parts, slack 0.1)")
 save_figure(fig, "cp_fig03_pairing")
 save_table(cmp_rows, "cp_fig03_pairing")

@@ -49,11 +49,18 @@ def test_angled_approach_gives_the_same_half_space():
     a = initial_probes(P, 0.02).probes
     b = initial_probes(P, 0.02, approach=0.5).probes
     o = np.array([0.003, 0.002, -0.001])
-    ea, _ = exact_readings(P, a, o)
+    # The same points probed along the normal: the angled approach must give the same half-space rows...
+    b_normal = ProbeSet.from_arrays(b.points, b.normals, b.centroid, b.radius, edges=b.edges, edge_index=b.edge_index)
+    assert np.array_equal(b_normal.rows, b.rows) and not np.allclose(b_normal.directions, b.directions)
+    ea, ha = exact_readings(P, b_normal, o)
     eb, hb = exact_readings(P, b, o)
-    assert np.all(hb == b.edge_index)
-    # Same linear map up to where on the edge the probe sits; exact readings agree to second order.
-    assert np.allclose(eb, probing_function(b, o), atol=1e-5)
+    assert np.all(hb == b.edge_index) and np.all(ha == b.edge_index)
+    # ...and the same exact readings n . Delta p, up to the second-order terms eq. 1 drops (|o|^2 ~ 1e-5).
+    lin = probing_function(b, o)
+    assert np.max(np.abs(lin)) > 1e-3  # the displacement is seen at first order
+    assert np.allclose(eb, ea, atol=1e-5) and np.allclose(eb, lin, atol=1e-5) and np.allclose(ea, lin, atol=1e-5)
+    # The normal-approach placement a is a different set of points (the strip needs less clearance there).
+    assert not np.allclose(a.points, b.points)
 
 
 @given(convex_polygons(max_n=8))

@@ -19,6 +19,7 @@ from shapediam.probing.placement import (
     strip_clearance,
     strip_halfwidth,
 )
+from shapediam.probing.displacement import weighted_norm
 from shapediam.probing.pose import random_poses
 from tests import shapes
 from tests.strategies import convex_polygons
@@ -101,9 +102,13 @@ def test_exact_strip_always_hits_its_edge_paper_strip_does_not():
     r = P.radius
     exact = initial_probes(P, sigma).probes
     paper = initial_probes(P, sigma, strip="paper").probes
-    s = sigma / math.sqrt(2)
-    adversarial = [np.array([sx * s, sy * s, st * s / r]) for sx in (-1, 1) for sy in (-1, 1) for st in (-1, 1)]
-    poses = list(random_poses(sigma, r, 150, seed=3)) + adversarial
+    # Translation sigma / sqrt 2 along a diagonal and r o_theta = sigma / sqrt 2: norm exactly sigma, and at
+    # the corners where the rotation's motion is along that diagonal a vertex moves sqrt(2) sigma.
+    t, s = sigma / 2, sigma / math.sqrt(2)
+    adversarial = [np.array([sx * t, sy * t, st * s / r]) for sx in (-1, 1) for sy in (-1, 1) for st in (-1, 1)]
+    # Poses on the sphere ||o|| = sigma: the point motion, hence the strip test, is hardest there.
+    poses = list(random_poses(sigma, r, 150, seed=3, surface=True)) + adversarial
+    assert np.allclose(weighted_norm(np.array(poses), r), sigma)
     assert _wrong_edges(P, exact, poses) == 0
     assert _wrong_edges(P, paper, adversarial) > 0
 

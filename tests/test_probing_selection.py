@@ -16,6 +16,7 @@ from shapediam.probing.selection import (
     best_subset_of_size,
     bronnimann_goodrich,
     exact_milp,
+    exact_milp_unpaired,
     exhaustive_minimum,
     greedy_deepest_cut,
     lp_lower_bound,
@@ -121,6 +122,22 @@ def test_end_probes_do_not_contain_the_best_k_placement_on_a_quadrilateral():
     assert g5.gamma < 0.9 * e5.gamma
 
 
+def test_end_probes_do_not_contain_the_minimum_count_placement():
+    """Differs from 4.2 under the paper's own definition too (fewest probes reaching a quality level): on the
+    triangle, for a target between the grid's best 5 and the ends' best 5, the end probes need all 6 while a
+    mid-edge grid needs only 5."""
+    T = Polygon(shapes.EQUILATERAL)
+    ends = initial_probes(T, 0.02).probes
+    grid = grid_probes(T, 0.02, 6)
+    e5 = best_subset_exhaustive(ends, EPS, 5).gamma
+    g5 = best_subset_exhaustive(grid, EPS, 5).gamma
+    assert g5 < e5
+    target = 0.5 * (e5 + g5)
+    assert exhaustive_minimum(ends, EPS, target).count == len(ends) == 6
+    opt, _ = exact_milp(CoverProblem(grid, EPS, target))
+    assert opt.optimal and opt.count == 5
+
+
 @given(convex_polygons(min_n=3, max_n=5))
 @settings(max_examples=10)
 def test_milp_equals_exhaustive_minimum(P):
@@ -131,3 +148,35 @@ def test_milp_equals_exhaustive_minimum(P):
     prob = CoverProblem(pr, EPS, 1.01 * S.gamma)
     milp, _ = exact_milp(prob)
     assert milp.optimal and milp.count == exhaustive_minimum(pr, EPS, prob.target).count
+
+
+def _ellipse_part(n, seed):
+    t = np.sort(np.random.default_rng(seed).uniform(0, 2 * math.pi, n))
+    return Polygon(np.column_stack([4 * np.cos(t), np.sin(t)]))
+
+
+def _paired_and_unpaired_optima(n, seed):
+    """Section 7's factor 2 concerns optimal sizes: c paired probes are 2c feasible half-spaces, so the
+    unpaired optimum (half-spaces as unrelated elements, exact MILP) is at most 2c; it is never below the
+    paired optimum in probes touched."""
+    P = _ellipse_part(n, seed)
+    pr = initial_probes(P, 0.05 * float(np.median(P.edge_lengths))).probes
+    pb = CoverProblem(pr, EPS, 1.1 * displacement_polytope(pr, EPS).gamma)
+    paired, _ = exact_milp(pb)
+    unpaired = exact_milp_unpaired(pb)
+    assert paired.optimal and unpaired.optimal and unpaired.feasible
+    h = unpaired.info["halfspaces"]
+    assert recheck(pr, unpaired) <= pb.target * (1 + 1e-9)
+    assert paired.count <= unpaired.count <= h <= 2 * paired.count
+    return paired.count, h
+    # The chosen half-spaces alone (not their probes' partners) already reach the target: conv(D) holds the ball.
+    d = np.vstack([pr.rows, -pr.rows])[unpaired.info["elements"]] / (2 * EPS)
+    from scipy.spatial import ConvexHull
+
+    assert 1 / np.min(-ConvexHull(d).equations[:, 3]) <= pb.target * (1 + 1e-9)
+
+
+@pytest.mark.parametrize("n, seed, c, h", [(8, 0, 3, 6), (12, 1, 5, 9), (16, 0, 5, 10)])
+def test_unpaired_optimum_at_most_twice_the_paired_optimum(n, seed, c, h):
+    """The factor 2 is attained (8/0, 16/0: exactly 2c half-spaces) and not always (12/1: 9 < 10)."""
+    assert _paired_and_unpaired_optima(n, seed) == (c, h)

@@ -110,12 +110,16 @@ def consistent_pose_bounds(probes: ProbeSet, readings, eps: float) -> np.ndarray
     return out
 
 
-def random_poses(sigma: float, radius: float, m: int, seed=0) -> np.ndarray:
-    """``m`` displacements uniform in the weighted ball ``||(o_x, o_y, r o_theta)||_2 <= sigma``, ``(m, 3)``."""
+def random_poses(sigma: float, radius: float, m: int, seed=0, surface: bool = False) -> np.ndarray:
+    """``m`` displacements uniform in the weighted ball ``||(o_x, o_y, r o_theta)||_2 <= sigma``, ``(m, 3)``.
+
+    ``surface=True``: uniform on its boundary sphere (norm exactly ``sigma``),
+    where a strip test is hardest -- the point motion is largest there.
+    """
     rng = np.random.default_rng(seed)
     g = rng.normal(size=(m, 3))
     g /= np.linalg.norm(g, axis=1, keepdims=True)
-    u = g * (sigma * rng.random(m) ** (1 / 3))[:, None]
+    u = g * sigma if surface else g * (sigma * rng.random(m) ** (1 / 3))[:, None]
     u[:, 2] /= radius
     return u
 

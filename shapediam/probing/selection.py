@@ -23,6 +23,13 @@ Methods
   Ranges are on probes (both half-spaces of a probe together) unless
   ``paired=False``, which treats the 2k half-spaces as unrelated elements
   as in the original algorithm (Section 7's remark).
+  Because the nets are random samples of size ``c`` rather than epsilon-nets
+  of size ``O(c log c)`` built from the range space's VC dimension, [2]_'s
+  ``O(1)``-approximation guarantee (which Theorem 2 of [1]_ relies on) is
+  NOT inherited: the counts are measured against the exact MILP instead
+  (``paper_repro/results/bench_probing.md``).
+* :func:`exact_milp_unpaired` -- the exact optimum with the half-spaces as
+  unrelated elements, the yardstick of Section 7's pairing remark.
 * :func:`greedy_deepest_cut` -- baseline: repeatedly add the probe cutting
   deepest along the current worst direction.
 * :func:`exact_milp` -- minimum hitting set by a MILP (cvxpy + HiGHS) over a
