@@ -20,7 +20,11 @@
 # (dimension `|Phi| - 2`). A triangle's family is a segment (dimension 1): its
 # ends are the triangle and its point reflection, every interior point a
 # hexagon. A quadrilateral without parallel edges has a 2-dimensional family
-# of octagons. Members are drawn uniformly from the polytope (seeded).
+# of octagons. The members drawn are uniform on the part of the polytope where
+# every edge is at least 15 % of its `t_j` (`margin=0.15`, seeded): drawn from
+# the whole polytope, an edge of a few hundredths of the part's size is common
+# and a hexagon then looks like a triangle at this scale. The table reports the
+# shortest edge of each member relative to the part's size.
 
 # %%
 import numpy as np
@@ -37,10 +41,11 @@ fig, axes = figure(2, count + 1, figsize=(2.0 * (count + 1), 4.4))
 for r, P in enumerate([triangle, quad]):
     fam = PolygonFamily.from_polygon(P)
     d = diameter_function(P)
-    members = fam.sample(count, seed=4 + r)
+    members = fam.sample(count, seed=4 + r, margin=0.15)
     ok = all(is_family_member(Q, d) for Q in members) and distinct_polygons([P] + members)
     rows.append({"part": ["triangle", "quadrilateral"][r], "|Phi|": fam.Z, "dimension": fam.dimension,
                  "members drawn": count, "member sizes (edges)": ", ".join(str(Q.n) for Q in members),
+                 "shortest edge / size": round(min(float(Q.edge_lengths.min()) for Q in members) / P.size, 3),
                  "all convex, distinct, same d": ok})
     for c, Q in enumerate([P] + members):
         ax = axes[r, c]

@@ -21,6 +21,16 @@
 # translation (a polygon and its point reflection both counted; the paper's
 # bound is 2^(|Phi|-1)), and how often is there a non-congruent minimal twin
 # (Theorem 4)? Lattice problems are solved in exact integer arithmetic.
+#
+# The plain random rows are a control, not a finding: real random vertices
+# never give parallel edges, so the part is its own minimal polygon and
+# (generically) only it and its point reflection close. The "parallel Z" rows
+# draw a uniform member of the family of a random `(Phi, t)` with `Z`
+# orientations, so every part has `Z` parallel pairs: for real random `t` a
+# signed closure `sum eps_j t_j u_j = 0` is a coincidence of measure zero for
+# every `Z >= 3` (even `Z = 3` needs `t` to obey the law of sines of a
+# triangle), so no minimal polygon exists, which is what the table shows.
+# Lattice parts are where the question is non-trivial.
 # The sampling and analysis live in `paper_repro/exp_negative.py`.
 
 # %%

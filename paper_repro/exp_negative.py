@@ -6,7 +6,11 @@ are up to translation (a polygon and its point reflection both counted), and
 how often a non-congruent minimal twin exists (Theorem 4's phenomenon).
 
 Random polygons: ``n`` vertices at sorted uniform angles on radii in
-``[0.5, 1.5]``. Lattice polygons: the hull of ``k`` uniform points of the grid
+``[0.5, 1.5]``. Their edges are never parallel (probability 0), so each is its
+own minimal polygon and, generically, no other sign choice closes: those rows
+are a control. Random polygons *with* parallel edges: a uniform member of the
+family of a random ``(Phi, t)`` (``Z`` uniform orientations, ``t_j`` uniform in
+``[0.5, 1.5]``), which has ``Z`` pairs of parallel edges. Lattice polygons: the hull of ``k`` uniform points of the grid
 ``{0..N}^2``; their orientation vectors are exact integers, so the search is
 exact. ``run(quick)`` returns the table rows; the notebook
 ``notebooks/rg_negative_results_experiment.py`` plots them.
@@ -23,13 +27,22 @@ from shapediam import Polygon
 from shapediam.errors import DegenerateGeometryError
 from shapediam.minimal import are_congruent, minimal_polygons, problem_from_polygon
 
-__all__ = ["random_polygon", "random_lattice_polygon", "analyse", "run", "theorem5_in_floats"]
+__all__ = ["random_polygon", "random_parallel_polygon", "random_lattice_polygon", "analyse", "run", "theorem5_in_floats"]
 
 
 def random_polygon(rng, n: int) -> Polygon:
     ang = np.sort(rng.uniform(0, 2 * math.pi, n))
     r = rng.uniform(0.5, 1.5, n)
     return Polygon(np.column_stack([r * np.cos(ang), r * np.sin(ang)]))
+
+
+def random_parallel_polygon(rng, Z: int) -> Polygon:
+    """A uniform member of the family of a random ``(Phi, t)``: ``Z`` parallel edge pairs (almost surely)."""
+    from shapediam.family import PolygonFamily
+
+    phi = np.sort(rng.uniform(0, math.pi, Z))
+    t = rng.uniform(0.5, 1.5, Z)
+    return PolygonFamily(phi, t).sample(1, seed=rng)[0]
 
 
 def random_lattice_polygon(rng, N: int, k: int = 12) -> Polygon:
@@ -79,6 +92,11 @@ def run(quick: bool = False, seed: int = 1993) -> dict:
         recs = [analyse(random_polygon(rng, n)) for _ in range(samples)]
         records[f"random n={n}"] = recs
         rows.append(_summarise(f"random n={n}", recs))
+    rng_par = np.random.default_rng(seed + 1)  # own stream: the other rows keep their draws
+    for Z in ([4] if quick else [3, 4, 5, 6]):
+        recs = [analyse(random_parallel_polygon(rng_par, Z)) for _ in range(samples)]
+        records[f"parallel Z={Z}"] = recs
+        rows.append(_summarise(f"parallel Z={Z}", recs))
     for N in ([3, 8] if quick else [2, 3, 5, 8, 12, 20]):
         recs = [analyse(random_lattice_polygon(rng, N)) for _ in range(samples)]
         records[f"lattice N={N}"] = recs

@@ -230,15 +230,17 @@ class PolygonFamily:
         return self.member(self.centre)
 
     # -- sampling ----------------------------------------------------------------------------------
-    def _chord(self, y, direc):
-        """Range of s with ``0 <= centre + N (y + s direc) <= t``."""
+    def _chord(self, y, direc, lower=None, upper=None):
+        """Range of s with ``lower <= centre + N (y + s direc) <= upper`` (default ``0`` and ``t``)."""
+        lower = np.zeros(self.Z) if lower is None else lower
+        upper = self._t if upper is None else upper
         N = self.null_basis
         a = self.centre + N @ y
         da = N @ direc
         lo, hi = -np.inf, np.inf
         with np.errstate(divide="ignore", invalid="ignore"):
-            s1 = (0.0 - a) / da
-            s2 = (self._t - a) / da
+            s1 = (lower - a) / da
+            s2 = (upper - a) / da
         # N is orthonormal and direc a unit vector, so da_j is about the sine of the
         # angle between the chord and face j: below ANGLE_TOL the chord runs along it
         pos, neg = da > ANGLE_TOL, da < -ANGLE_TOL
@@ -266,16 +268,22 @@ class PolygonFamily:
             hi[i] = -linprog(-c, A_ub=A, b_ub=b, bounds=[(None, None)] * k, method="highs").fun
         return lo, hi
 
-    def sample_params(self, count: int, seed=None, method: str = "auto") -> np.ndarray:
+    def sample_params(self, count: int, seed=None, method: str = "auto", margin: float = 0.0) -> np.ndarray:
         """``count`` parameter vectors drawn uniformly from the polytope, ``(count, Z)``.
 
         ``method="rejection"`` is exactly uniform (uniform points of the
         polytope's bounding box in the ``Z - 2`` null-space coordinates, kept
         when inside); ``"hit-and-run"`` is the Markov chain (asymptotically
         uniform) for higher dimensions; ``"auto"`` uses rejection up to
-        dimension 5.
+        dimension 5. With ``margin`` in ``[0, 1/2)`` the draws are uniform on
+        the sub-polytope ``margin t_j <= a_j <= (1 - margin) t_j``: every edge
+        of the member is at least ``margin t_j`` long (it contains the
+        centre, so it has the same dimension).
         """
         _check_count(count)
+        if not (0.0 <= margin < 0.5):
+            raise InvalidInputError(f"margin must lie in [0, 1/2), got {margin}")
+        lower, upper = margin * self._t, (1.0 - margin) * self._t
         rng = np.random.default_rng(seed)
         k = self.dimension
         if method == "auto":
@@ -288,7 +296,7 @@ class PolygonFamily:
             while len(out) < count:
                 ys = rng.uniform(lo, hi, size=(max(64, 4 * count), k))
                 a = self.centre + ys @ N.T
-                ok = np.all((a >= 0) & (a <= self._t), axis=1)
+                ok = np.all((a >= lower) & (a <= upper), axis=1)
                 out.extend(a[ok][: count - len(out)])
                 tries += 1
                 if tries > 10000:
@@ -300,16 +308,16 @@ class PolygonFamily:
             while len(out) < count:
                 d = rng.normal(size=k)
                 d /= np.linalg.norm(d)
-                lo_s, hi_s = self._chord(y, d)
+                lo_s, hi_s = self._chord(y, d, lower, upper)
                 y = y + rng.uniform(lo_s, hi_s) * d
                 step += 1
                 if step > burn and step % thin == 0:
-                    out.append(np.clip(self.centre + N @ y, 0.0, self._t))
+                    out.append(np.clip(self.centre + N @ y, lower, upper))
         else:
             raise InvalidInputError(f"unknown sampling method {method!r}")
         return _ro(np.array(out).reshape(count, self.Z))
 
-    def sample(self, count: int, seed=None, method: str = "auto") -> list:
+    def sample(self, count: int, seed=None, method: str = "auto", margin: float = 0.0) -> list:
         """``count`` distinct member polygons drawn from the polytope.
 
         Distinct means parameter vectors more than ``length_tol`` apart in
@@ -324,7 +332,7 @@ class PolygonFamily:
         for _ in range(100):
             if len(acc) >= count:
                 break
-            new = self.sample_params(count - len(acc), seed=rng, method=method)
+            new = self.sample_params(count - len(acc), seed=rng, method=method, margin=margin)
             cand = np.vstack([acc, new])
             acc = cand[_unique_rows(cand, tol)][:count]
         else:  # pragma: no cover - a polytope of positive dimension has a continuum of members
@@ -608,8 +616,11 @@ def theorem3_construction(polygon, f1: float = 0.5, f2: float = 0.5) -> Theorem3
         proof_vertices = np.array(seq)
         repaired = not _convex_sequence(proof_vertices, P.size)
     changed = poly is not None and not _same_polygon(poly, P)
+    if points is not None:
+        points = {k: _ro(v) for k, v in points.items()}
     return Theorem3Construction(poly, feasible, case, moved, points, lengths, repaired,
-                                {k: np.array(v) for k, v in vec.items()}, changed, proof_vertices)
+                                {k: _ro(v) for k, v in vec.items()}, changed,
+                                None if proof_vertices is None else _ro(proof_vertices))
 
 
 def _convex_sequence(pts: np.ndarray, scale: float) -> bool:

@@ -62,6 +62,19 @@ __all__ = [
 ]
 
 
+DP_MAX_SUM = 2**26
+"""Largest ``sum(a)`` the dynamic programs accept: their bitsets take ``n * sum / 8`` bytes
+(``n^2 * sum / 16`` for EQUI_PARTITION), about 8 MB per element at the limit."""
+
+
+def _check_dp_size(a, name: str) -> None:
+    total = sum(a)
+    if total > DP_MAX_SUM:
+        raise InvalidInputError(
+            f"{name} by dynamic programming: sum {total} is above the limit of {DP_MAX_SUM} (2^26); "
+            "its bitsets would not fit in memory (use the segment search, e.g. solve_mpfs, instead)")
+
+
 # -- number problems ---------------------------------------------------------------------------
 def check_numbers(a, name: str = "instance") -> tuple:
     """A tuple of positive Python ints, or InvalidInputError."""
@@ -96,6 +109,7 @@ def solve_partition(a):
     O(n * sum(a)) bit operations.
     """
     a = check_numbers(a)
+    _check_dp_size(a, "PARTITION")
     total = sum(a)
     if total % 2:
         return None
@@ -129,6 +143,7 @@ def solve_equi_partition(a):
     elements. O(n^2 * sum(a)) bit operations.
     """
     a = check_numbers(a)
+    _check_dp_size(a, "EQUI_PARTITION")
     n, total = len(a), sum(a)
     if n % 2 or total % 2:
         return None
@@ -186,9 +201,18 @@ def partition_certificate_from_pfs(a, arr: Arrangement):
     """The elements traversed left-to-right in a closed arrangement of Lemma 3's segments.
 
     Closure of the x-components gives equal sums, whatever the shape.
+
+    Raises
+    ------
+    InvalidInputError
+        If ``arr`` is not a simple closed arrangement of Lemma 3's segments.
     """
     a = check_numbers(a)
-    return frozenset(i for i in range(len(a)) if arr.signs[i] == 1)
+    if not is_simple_arrangement(partition_to_pfs(a), arr):
+        raise InvalidInputError("not a PFS certificate of this instance")
+    S = frozenset(i for i in range(len(a)) if arr.signs[i] == 1)
+    assert is_partition(a, S)  # closure of the x-components
+    return S
 
 
 def solve_pfs(seg: Segments, method: str = "mitm"):
@@ -355,8 +379,18 @@ def mpfs_certificate_from_equalset(a, S) -> Arrangement:
 
 
 def equalset_certificate_from_mpfs(a, arr: Arrangement) -> frozenset:
-    """The segments traversed rightwards: by closure n/2 of them, with half the sum."""
-    return frozenset(i for i in range(len(arr.signs)) if arr.signs[i] == 1)
+    """The segments traversed rightwards: by closure n/2 of them, with half the sum.
+
+    Raises
+    ------
+    InvalidInputError
+        If ``arr`` is not a convex arrangement of Lemma 4's segments.
+    """
+    if not is_convex_arrangement(equalset_to_mpfs(a), arr):
+        raise InvalidInputError("not an MPFS certificate of this instance")
+    S = frozenset(i for i in range(len(arr.signs)) if arr.signs[i] == 1)
+    assert is_equi_partition(a, S)  # closure of both components
+    return S
 
 
 def solve_mpfs(seg: Segments, method: str = "mitm"):

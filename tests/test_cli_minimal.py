@@ -7,15 +7,9 @@ import sys
 import pytest
 
 from shapediam import Polygon, diameter_function
-from shapediam.cli import main
 from shapediam.minimal import are_congruent, is_minimal_polygon, theorem4_pair
 from shapediam.segments import Arrangement, Segments, is_convex_arrangement
-
-
-def run(args, capsys):
-    code = main(args)
-    out = capsys.readouterr()
-    return code, out.out, out.err
+from tests.test_cli_family import run  # the one CLI-runner helper of these tests
 
 
 @pytest.fixture

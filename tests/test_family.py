@@ -244,3 +244,15 @@ def test_count_is_capped():
         fam.sample(MAX_COUNT + 1)
     with pytest.raises(InvalidInputError, match=str(MAX_COUNT)):
         fam.sample_params(10**20)
+
+
+@pytest.mark.parametrize("method", ["rejection", "hit-and-run"])
+def test_margin_keeps_every_edge_at_least_that_fraction_of_t(method):
+    fam = PolygonFamily.from_polygon(Polygon([[0, 0], [4, 0], [3.2, 2.2], [0.6, 1.6]]))
+    A = fam.sample_params(200, seed=2, method=method, margin=0.2)
+    assert np.all(A >= 0.2 * fam.t - length_tol(fam.scale)) and np.all(A <= 0.8 * fam.t + length_tol(fam.scale))
+    assert all(fam.is_feasible(a) for a in A)
+    full = fam.sample_params(200, seed=2, method=method)
+    assert np.any((full < 0.2 * fam.t) | (full > 0.8 * fam.t))  # without it, short edges do occur
+    d = diameter_function(Polygon([[0, 0], [4, 0], [3.2, 2.2], [0.6, 1.6]]))
+    assert all(Q.n == 8 and is_family_member(Q, d) for Q in fam.sample(5, seed=3, margin=0.2))

@@ -268,3 +268,64 @@ def test_float_mpfs_refuses_segments_parallel_under_the_policy():
         solve_mpfs(seg)
     with pytest.raises(InvalidInputError, match="parallel"):
         mpfs_to_mpfd(seg)
+
+
+def test_every_certificate_maps_both_ways_on_small_instances():
+    # not only the solver's certificate: every partition and every closing
+    # arrangement (brute-force enumeration) of 60 small instances of each reduction
+    from shapediam.minimal import closing_signs, minimal_polygons
+    from shapediam.segments import arrange
+
+    rng = np.random.default_rng(RNG_SEED + 9)
+    mapped = 0
+    for a in _instances(rng, 60, 2, 6, 6):
+        seg = partition_to_pfs(a)
+        parts = {frozenset(S) for r in range(len(a) + 1) for S in itertools.combinations(range(len(a)), r)
+                 if 2 * sum(a[i] for i in S) == sum(a)}
+        for S in parts:
+            assert partition_certificate_from_pfs(a, pfs_certificate_from_partition(a, S)) == S
+        back = set()
+        for s in closing_signs(seg, "brute", all_solutions=True).solutions:
+            arr = arrange(seg, s)
+            assert is_simple_arrangement(seg, arr)
+            back.add(partition_certificate_from_pfs(a, arr))
+        assert back == parts  # the arrangements give back exactly the partitions
+        mapped += len(parts)
+    for a in _instances(rng, 60, 2, 6, 12, even=True, distinct=True):
+        seg = equalset_to_mpfs(a)
+        parts = {frozenset(S) for S in itertools.combinations(range(len(a)), len(a) // 2)
+                 if 2 * sum(a[i] for i in S) == sum(a)}
+        for S in parts:
+            assert equalset_certificate_from_mpfs(a, mpfs_certificate_from_equalset(a, S)) == S
+        arrs = [arrange(seg, s) for s in closing_signs(seg, "brute", all_solutions=True).solutions]
+        assert {equalset_certificate_from_mpfs(a, r) for r in arrs} == parts
+        d = mpfs_to_mpfd(seg)
+        polys = minimal_polygons(d, all_solutions=True, method="brute").polygons
+        assert len(polys) == len(parts)
+        for Q in polys:  # every minimal polygon of d, not just one
+            back = mpfs_certificate_from_mpfd(seg, Q)
+            assert is_equi_partition(a, equalset_certificate_from_mpfs(a, back))
+        for r in arrs:
+            assert is_minimal_polygon(mpfd_certificate_from_mpfs(seg, r), d)
+        mapped += len(parts)
+    assert mapped > 60
+
+
+def test_certificate_maps_reject_non_certificates():
+    a = (1, 2, 3)
+    seg = partition_to_pfs(a)
+    bad = Arrangement(tuple(range(5)), (1, 1, 1, 1, -1), tuple((0, 0) for _ in range(5)))
+    with pytest.raises(InvalidInputError, match="PFS"):
+        partition_certificate_from_pfs(a, bad)
+    b = (1, 2, 3, 4)
+    with pytest.raises(InvalidInputError, match="MPFS"):
+        equalset_certificate_from_mpfs(b, Arrangement((0, 1, 2, 3), (1, 1, -1, -1), ((0, 0),) * 4))
+
+
+def test_dynamic_programs_refuse_sums_beyond_memory():
+    from shapediam.reductions import DP_MAX_SUM
+
+    with pytest.raises(InvalidInputError, match="limit"):
+        solve_partition([DP_MAX_SUM, 2, 3])
+    with pytest.raises(InvalidInputError, match="limit"):
+        solve_equi_partition([2**40, 2**40 + 2, 5, 7])
