@@ -268,3 +268,15 @@ def test_three_methods_agree_with_entries_near_2_pow_40():
                 assert sum(e * v[0] for e, v in zip(sgn, seg.vectors)) == 0
         alls = {m: set(closing_signs(seg, m, all_solutions=True).solutions) for m in ("brute", "mitm")}
         assert alls["brute"] == alls["mitm"]
+
+
+def test_edges_outside_the_orientation_classes_of_d_are_a_clear_error(monkeypatch):
+    # Polygon() already drops vertices the policy calls collinear, so reach the
+    # guard by pairing a part with another part's d
+    import shapediam.minimal as mm
+    from shapediam.errors import GeometryError
+
+    square_d = diameter_function(Polygon([[0, 0], [2, 0], [2, 2], [0, 2]]))
+    monkeypatch.setattr(mm, "diameter_function", lambda P: square_d)
+    with pytest.raises(GeometryError, match="ANGLE_TOL"):
+        mm.problem_from_polygon(Polygon([[0, 0], [4, 0], [1, 3]]))
