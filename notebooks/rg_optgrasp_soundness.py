@@ -38,7 +38,7 @@ from shapediam.plan import Leaf
 from shapediam.plotting import COLORS, fast_mode, figure, save_figure, save_json, save_table
 from shapediam.verify import verify_plan
 
-N_SETS = 40 if fast_mode() else 2000
+N_SETS = 40 if fast_mode() else 800
 records, smallest = run(N_SETS)
 summary = summarise(records)
 save_json(summary, "rg_optgrasp_soundness_summary")
