@@ -60,8 +60,11 @@ def test_length_equals_exhaustive_search(seed):
     eps = (0.01, 0.04)[seed % 2]
     p = checked(parts, eps)
     if p.extras["sigma_equivalent"]:
-        pytest.skip("exhaustive search needs every pair separable")
-    assert exhaustive_length(parts, eps, max_grasps=p.length) == p.length
+        # leaves naming one part are impossible: compare under spec.md's leaf rule
+        p = checked(parts, eps, leaf_rule="spec")
+        assert exhaustive_length(parts, eps, max_grasps=p.length, leaf_rule="spec") == p.length
+    else:
+        assert exhaustive_length(parts, eps, max_grasps=p.length) == p.length
 
 
 @pytest.mark.parametrize("seed", range(10))
