@@ -237,11 +237,13 @@ class Selection:
     target : float
     method : str
     feasible : bool
-        ``gamma <= target`` (within the verifier's tolerance).
+        ``gamma <= target * (1 + REL_TOL)`` (:func:`within_target`, the
+        tolerance policy's relative tolerance and nothing looser).
     raw_count : int
         Groups chosen before pruning redundant ones.
     optimal : bool
-        Proven minimum (MILP whose optimum passed the exact check).
+        Proven minimum (MILP whose optimum passed the exact check); never
+        True unless ``feasible``.
     info : dict
         Method-specific counters (iterations, rounds, ranges, ...).
     """
