@@ -37,6 +37,14 @@ Reading of the printed text, where it is silent or inconsistent:
   eps, so diameters ``2 eps`` apart are confusable). Blocks are the threshold
   groups of the table rows (graph.py).
 
+Two further effects of eps show up in the soundness study: a table row is
+cut into threshold groups over the whole maximal clique, so restricted to a
+sub-clique it may keep two vertices together that the sub-clique alone
+splits (Lemma 8's second statement holds for exact equality only), leaving a
+multi-part leaf; and the generator ``x`` of a row may lie on a step boundary
+(Lemma 8 allows interval end points, footnotes 15-16), giving a plan that is
+right only for an exact rotation.
+
 Cost: ``O(2^q)`` sub-cliques per maximal clique of size ``q``, each scanning
 the clique's table rows -- the ``O(n^4 2^q)`` of the paper's equation (1).
 
