@@ -204,3 +204,16 @@ def test_gamma_exact_in_sympy():
     pr = ProbeSet.from_arrays(np.array(pts, float), np.array(nrm, float), P.centroid, P.radius)
     g = displacement_polytope(pr, float(b) / 2).gamma
     assert float(sp.sqrt(best)) == pytest.approx(g, rel=1e-12)
+
+
+def test_cached_results_are_read_only():
+    from shapediam.probing.dual import dual_polytope
+    from shapediam.probing.selection import CoverProblem, greedy_deepest_cut
+
+    pr = initial_probes(Polygon(shapes.QUADRILATERAL), 0.05).probes
+    S = displacement_polytope(pr, 1e-3)
+    sel = greedy_deepest_cut(CoverProblem(pr, 1e-3, 1.1 * S.gamma))
+    for a in (S.farthest.point, dual_polytope(pr, 1e-3).points, dual_polytope(pr, 1e-3).nearest_facet,
+              sel.indices, sel.groups, displacement_polytope(pr, 1e-3, method="vertex").farthest.point):
+        with pytest.raises(ValueError):
+            a[0] = 0

@@ -231,7 +231,7 @@ class Farthest:
 
 def _rank_and_null(rows: np.ndarray) -> tuple[int, np.ndarray | None]:
     if len(rows) == 0:
-        return 0, np.array([1.0, 0.0, 0.0])
+        return 0, _readonly([1.0, 0.0, 0.0])
     if len(rows) < 3:
         rows = np.vstack([rows, np.zeros((3 - len(rows), 3))])
     # Thin SVD: the full U of a (k, 3) matrix would be k x k.
