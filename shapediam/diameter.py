@@ -75,14 +75,21 @@ class DiameterFunction:
             raise InvalidInputError("transitions must increase strictly within [0, pi)")
         if np.any(l <= 0):
             raise InvalidInputError("every amplitude l_j must be positive")
-        self._phi = _ro(phi)
-        self._l = _ro(l)
+        object.__setattr__(self, "_phi", _ro(phi))
+        object.__setattr__(self, "_l", _ro(l))
         if alpha.size and alpha.min() >= 0 and alpha.max() < 2 * PI - ANGLE_TOL:
-            self._alpha = _ro(alpha)  # already what mod_2pi would return
+            object.__setattr__(self, "_alpha", _ro(alpha))  # already what mod_2pi would return
         else:
-            self._alpha = _ro(mod_2pi(alpha))
-        self._t = None if perimeters is None else _ro(perimeters)
-        self.polygon = polygon
+            object.__setattr__(self, "_alpha", _ro(mod_2pi(alpha)))
+        object.__setattr__(self, "_t", None if perimeters is None else _ro(perimeters))
+        object.__setattr__(self, "polygon", polygon)
+
+    def __setattr__(self, name, value):
+        # Immutable after construction; cached_property writes __dict__ directly.
+        raise AttributeError(f"DiameterFunction is immutable: cannot set {name!r}")
+
+    def __delattr__(self, name):
+        raise AttributeError(f"DiameterFunction is immutable: cannot delete {name!r}")
 
     # -- the paper's quantities ------------------------------------------------
     @property
@@ -92,10 +99,12 @@ class DiameterFunction:
 
     @property
     def l(self) -> np.ndarray:
+        """Amplitudes ``l_j > 0`` of the cyclic pieces (antipodal vertex distances), ``(Z,)`` float."""
         return self._l
 
     @property
     def alpha(self) -> np.ndarray:
+        """Phases ``alpha_j`` in ``[0, 2 pi)``: ``d = l_j cos(phi + alpha_j)`` on piece j, ``(Z,)`` float."""
         return self._alpha
 
     @property
@@ -206,10 +215,12 @@ class DiameterFunction:
 
     @cached_property
     def maxima_values(self) -> np.ndarray:
+        """``d`` at :attr:`maxima`, ``(m,)`` float."""
         return _ro(self(self.maxima))
 
     @cached_property
     def minima_values(self) -> np.ndarray:
+        """``d`` at :attr:`minima` (the stable diameters), ``(m,)`` float."""
         return _ro(self(self.minima))
 
     @property
@@ -325,16 +336,22 @@ def diameter_function(polygon) -> DiameterFunction:
     P = polygon if isinstance(polygon, Polygon) else Polygon(polygon)
     V = P.vertices
     n = len(V)
-    theta = P.edge_directions  # in [0, 2 pi]; as mod_2pi: within ANGLE_TOL of 2 pi is 0
-    theta = np.where(theta >= 2 * PI - ANGLE_TOL, 0.0, theta)
+    # Directions within ANGLE_TOL below 2 pi are direction 0 (as mod_2pi); they
+    # are kept as small negative angles, not snapped, so that the grouping
+    # below compares the raw differences of edge directions -- the quantity
+    # the hull's collinearity rule (polygon._turn_ok) already decided on:
+    # consecutive edges of a Polygon differ by more than ANGLE_TOL and are
+    # never grouped. Only the reported transition is snapped into [0, pi).
+    theta = P.edge_directions
+    theta = np.where(theta >= 2 * PI - ANGLE_TOL, theta - 2 * PI, theta)
     k0 = int(np.argmin(theta))
     V = np.roll(V, -k0, axis=0)
     theta = np.roll(theta, -k0)
     lengths = np.roll(P.edge_lengths, -k0)
     # Edges in [pi - tol, pi) are parallel to orientation 0: they count as
-    # upper-run events at angle 0, not as lower-run events at ~pi.
+    # upper-run events at (just below) angle 0, not as lower-run events at ~pi.
     is_lower = theta < PI - ANGLE_TOL
-    ev = np.where(is_lower, theta, np.maximum(theta - PI, 0.0))
+    ev = np.where(is_lower, theta, theta - PI)
     order = np.argsort(ev, kind="stable")  # two sorted runs: linear-time merge
     ev_sorted = ev[order]
     new_group = np.empty(n, bool)
@@ -344,7 +361,7 @@ def diameter_function(polygon) -> DiameterFunction:
     Z = int(gid[-1]) + 1
     first = np.flatnonzero(new_group)
     last = np.append(first[1:], n) - 1
-    transitions = ev_sorted[first]
+    transitions = np.maximum(ev_sorted[first], 0.0) + 0.0
     lower_passed = np.cumsum(is_lower[order])[last]
     upper_passed = np.cumsum(~is_lower[order])[last]
     n_lower = int(is_lower.sum())

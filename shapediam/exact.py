@@ -141,10 +141,12 @@ class ExactTransition:
 
     @property
     def cos(self):
+        """Exact cosine of the transition orientation (sympy)."""
         return self.direction[0] / _norm(self.direction)
 
     @property
     def sin(self):
+        """Exact sine of the transition orientation (sympy)."""
         return self.direction[1] / _norm(self.direction)
 
     def orientation(self) -> float:
@@ -161,6 +163,7 @@ class ExactDiameter:
 
     @property
     def n(self) -> int:
+        """Number of vertices of the polygon (Lemma 1's n)."""
         return len(self.vertices)
 
     @property
@@ -170,18 +173,22 @@ class ExactDiameter:
 
     @property
     def m(self) -> int:
+        """Number of minima (stable orientations) in ``[0, pi)``, decided exactly."""
         return sum(1 for tr in self.transitions if tr.kind == "minimum")
 
     @property
     def k(self) -> int:
+        """Number of kinks (transitions that are not minima) in ``[0, pi)``, decided exactly."""
         return sum(1 for tr in self.transitions if tr.kind == "kink")
 
     @property
     def Z(self) -> int:
+        """Number of transitions (distinct edge orientations mod pi) in ``[0, pi)``."""
         return len(self.transitions)
 
     @property
     def perimeter(self):
+        """Exact perimeter: the sum of the edge lengths (sympy)."""
         n = self.n
         return sum(_norm(_sub(self.vertices[(i + 1) % n], self.vertices[i])) for i in range(n))
 

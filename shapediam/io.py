@@ -47,6 +47,9 @@ def read_json(path, what: str = "file"):
         return json.loads(text, parse_constant=_reject_constant)
     except json.JSONDecodeError as exc:
         raise FileFormatError(f"{what} {str(p)!r} is not valid JSON: {exc.msg} at line {exc.lineno} column {exc.colno}") from None
+    except RecursionError:
+        # json's parser recurses once per nesting level; no shapediam file nests deeper than a few levels.
+        raise FileFormatError(f"{what} {str(p)!r} is nested too deeply to be a shapediam file") from None
     except ValueError as exc:
         raise FileFormatError(f"{what} {str(p)!r}: {exc}") from None
 

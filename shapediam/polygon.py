@@ -47,35 +47,66 @@ def as_points(points, name: str = "points") -> np.ndarray:
     return arr
 
 
-def _turn_is_left(o: np.ndarray, a: np.ndarray, b: np.ndarray) -> bool:
-    """Strict left turn o -> a -> b, with near-collinear counted as not left.
+def _directions(e: np.ndarray) -> np.ndarray:
+    """Direction angles in ``[0, 2 pi]`` of edge vectors ``(..., 2)``.
 
-    The test is on the sine of the turning angle, so it does not depend on the
-    part's size or on how far it sits from the origin (coordinates are
-    centred before the hull is built).
+    The same numbers as :attr:`Polygon.edge_directions`, which
+    :func:`shapediam.diameter.diameter_function` groups on: the hull's
+    collinearity rule and the diameter function's parallelism rule compare
+    one quantity.
     """
-    u = a - o
-    v = b - a
-    cross = u[0] * v[1] - u[1] * v[0]
-    return cross > ANGLE_TOL * math.hypot(*u) * math.hypot(*v)
+    a = np.arctan2(e[..., 1], e[..., 0])
+    return np.where(a < 0, a + 2 * math.pi, a) + 0.0
+
+
+def _turn_ok(turn) -> np.ndarray:
+    """A turning angle in ``[0, 2 pi)`` is a strict convex vertex.
+
+    The edges on either side must differ in direction by more than ANGLE_TOL
+    (else they are one edge: "parallel" in :mod:`shapediam.tolerance`) and
+    must not be antiparallel within ANGLE_TOL (a spike: the two edges lie on
+    one line, so the vertex is not a corner of a region). Angles only, no
+    products of coordinates: the test is scale-free and cannot overflow.
+    """
+    return (turn > ANGLE_TOL) & (turn < math.pi - ANGLE_TOL)
+
+
+def _turn_is_left(o: np.ndarray, a: np.ndarray, b: np.ndarray) -> bool:
+    """Strict left turn o -> a -> b (:func:`_turn_ok` on the turning angle)."""
+    e = np.array([a - o, b - a])
+    if not (np.any(e[0] != 0) and np.any(e[1] != 0)):
+        return False  # a repeated point has no direction
+    d = _directions(e)
+    return bool(_turn_ok(np.remainder(d[1] - d[0], 2 * math.pi)))
+
+
+def _turn_angles(loc: np.ndarray) -> np.ndarray:
+    """Turning angle in ``[0, 2 pi)`` at every vertex of a closed polygon, ``(n,)``."""
+    e = np.roll(loc, -1, axis=0) - loc
+    d = _directions(e)
+    turn = np.remainder(d - np.roll(d, 1), 2 * math.pi)
+    # A zero edge (a repeated point) has no direction: its vertices do not turn.
+    zero = ~np.any(e != 0, axis=1)
+    return np.where(zero | np.roll(zero, 1), 0.0, turn)
 
 
 def _left_turns(loc: np.ndarray) -> np.ndarray:
     """Vectorised :func:`_turn_is_left` at every vertex of a closed polygon, ``(n,)`` bool."""
-    u = loc - np.roll(loc, 1, axis=0)
-    v = np.roll(loc, -1, axis=0) - loc
-    cross = u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0]
-    return cross > ANGLE_TOL * np.hypot(u[:, 0], u[:, 1]) * np.hypot(v[:, 0], v[:, 1])
+    return _turn_ok(_turn_angles(loc))
 
 
 def _strictly_convex_ccw_local(loc: np.ndarray) -> bool:
-    # Strict left turns everywhere and a total turn of 2 pi: simple and convex.
-    if len(loc) < 3 or not np.all(_left_turns(loc)):
+    # Strict left turns everywhere and a total turn of one full turn: simple
+    # and convex. Each turning angle lies in (0, pi), and the exact turns of
+    # a closed polygon sum to a whole number of full turns, so rounding the
+    # float sum to the nearest whole number of turns needs no tolerance
+    # (rounding errors are ~n * 1e-16, far below half a turn).
+    if len(loc) < 3:
         return False
-    e = np.roll(loc, -1, axis=0) - loc
-    ang = np.arctan2(e[:, 1], e[:, 0])
-    turn = np.remainder(np.diff(np.append(ang, ang[0])), 2 * math.pi)
-    return bool(abs(turn.sum() - 2 * math.pi) < 1e-6)
+    turn = _turn_angles(loc)
+    if not np.all(_turn_ok(turn)):
+        return False
+    return bool(round(float(turn.sum()) / (2 * math.pi)) == 1)
 
 
 def _start_at_lowest_left(idx: np.ndarray, pts: np.ndarray) -> np.ndarray:
@@ -192,18 +223,30 @@ def _hull_indices(pts: np.ndarray) -> tuple[np.ndarray, bool]:
     n = len(pts)
     if n < 3:
         raise DegenerateGeometryError(f"a part needs at least three non-collinear points, got {n} point(s)")
-    centre = (pts.min(axis=0) + pts.max(axis=0)) / 2
-    local = pts - centre
-    scale = float(np.max(np.ptp(local, axis=0)))
+    with np.errstate(over="ignore", invalid="ignore"):
+        centre = pts.min(axis=0) / 2 + pts.max(axis=0) / 2  # halves first: no overflow near 1e308
+        span = np.ptp(pts, axis=0)
+    if not np.all(np.isfinite(span)):
+        raise GeometryError("coordinates out of range: the points span more than the largest float")
+    scale = float(np.max(span))
     if scale <= 0:
         raise DegenerateGeometryError("all points coincide: a part needs three non-collinear points")
-    tol = length_tol(scale)
+    # Centred and divided by the largest absolute coordinate, so that every
+    # product the hull forms (cross products of the filters below) is of
+    # numbers <= 2: no overflow at 1e160, no underflow at 1e-300. The turn
+    # tests are on angles, unchanged by the scaling.
+    local = pts - centre
+    local = local / float(np.max(np.abs(local)))
+    tol = length_tol(float(np.max(np.ptp(local, axis=0))))
+    tol_pts = length_tol(scale)
 
-    # Fast path: the input is already a strictly convex polygon, in either order.
+    # Fast path: the input is already a strictly convex polygon, in either
+    # order. Tested on the input points themselves, whose edge vectors are
+    # the polygon's: the collinearity rule sees the numbers diameter.py groups.
     for idx in (np.arange(n), np.arange(n)[::-1]):
-        loc = local[idx]
+        loc = pts[idx]
         e = np.roll(loc, -1, axis=0) - loc
-        if _strictly_convex_ccw_local(loc) and not np.any(np.all(np.abs(e) <= tol, axis=1)):
+        if _strictly_convex_ccw_local(loc) and not np.any(np.all(np.abs(e) <= tol_pts, axis=1)):
             return _start_at_lowest_left(np.ascontiguousarray(idx), pts), True
 
     # Akl-Toussaint: points clearly inside the polygon of the extreme points
@@ -228,7 +271,7 @@ def _hull_indices(pts: np.ndarray) -> tuple[np.ndarray, bool]:
     if hull is not None:
         hull = _drop_collinear(hull, loc)
         if len(hull) >= 3 and _strictly_convex_ccw_local(loc[hull]):
-            return _start_at_lowest_left(cand[hull], pts), False
+            return _final_vertices(cand[hull], pts), False
 
     order = np.lexsort((loc[:, 1], loc[:, 0]))
     srt = loc[order]
@@ -255,7 +298,22 @@ def _hull_indices(pts: np.ndarray) -> tuple[np.ndarray, bool]:
     hull = _drop_collinear(hull, srt)
     if len(hull) < 3 or not np.all(_left_turns(srt[hull])):
         raise DegenerateGeometryError("the points are collinear: a part needs three non-collinear points")
-    return _start_at_lowest_left(order[hull], pts), False
+    return _final_vertices(order[hull], pts), False
+
+
+def _final_vertices(idx: np.ndarray, pts: np.ndarray) -> np.ndarray:
+    """The collinearity rule once more, on the input points' own edge vectors.
+
+    The hull was found on scaled coordinates; the polygon keeps the input
+    points, whose edge directions (what :mod:`shapediam.diameter` groups on)
+    can differ from the scaled ones by rounding. Deciding on them here makes
+    one rule decide both: no two consecutive edges of a Polygon are within
+    ANGLE_TOL of parallel.
+    """
+    idx = _drop_collinear(np.asarray(idx, dtype=np.intp), pts)
+    if len(idx) < 3 or not np.all(_left_turns(pts[idx])):
+        raise DegenerateGeometryError("the points are collinear: a part needs three non-collinear points")
+    return _start_at_lowest_left(idx, pts)
 
 
 def convex_hull(points) -> np.ndarray:
@@ -333,8 +391,22 @@ class Polygon:
     def __init__(self, points):
         pts = as_points(points)
         idx, was_convex = _hull_indices(pts)
-        self._hull_used = not was_convex
-        self._vertices = _readonly(pts[idx])
+        object.__setattr__(self, "_hull_used", not was_convex)
+        object.__setattr__(self, "_vertices", _readonly(pts[idx]))
+
+    def __setattr__(self, name, value):
+        # Immutable after construction. cached_property stores its value in
+        # __dict__ directly, not through __setattr__, so caching still works.
+        raise AttributeError(f"Polygon is immutable: cannot set {name!r}")
+
+    def __delattr__(self, name):
+        raise AttributeError(f"Polygon is immutable: cannot delete {name!r}")
+
+    def __setstate__(self, state):
+        # copy/pickle restore slots through setattr by default; bypass the guard.
+        d, slots = state if isinstance(state, tuple) else (state, None)
+        for k, v in {**(d or {}), **(slots or {})}.items():
+            object.__setattr__(self, k, v)
 
     # -- construction helpers ------------------------------------------------
     @classmethod
@@ -362,10 +434,12 @@ class Polygon:
     # -- basic geometry ----------------------------------------------------------
     @property
     def vertices(self) -> np.ndarray:
+        """Hull vertices, counter-clockwise from the lowest-leftmost, ``(n, 2)`` float, read-only."""
         return self._vertices
 
     @property
     def hull_used(self) -> bool:
+        """Whether the input points were not already a strictly convex polygon (spec.md)."""
         return self._hull_used
 
     @property
@@ -406,25 +480,52 @@ class Polygon:
 
     @cached_property
     def perimeter(self) -> float:
+        """Sum of the edge lengths (Cauchy: the integral of ``d`` over ``[0, pi)``)."""
         return float(self.edge_lengths.sum())
 
     @cached_property
+    def _unit_frame(self):
+        """Vertices centred and divided by their largest absolute coordinate, and that factor.
+
+        Products of coordinates (area, centroid) are formed on these numbers
+        of size <= 1, so that parts at 1e160 or 1e-300 neither overflow nor
+        underflow before the result is scaled back.
+        """
+        v = self._vertices
+        c0 = v.min(axis=0) / 2 + v.max(axis=0) / 2
+        w = v - c0
+        s = float(np.max(np.abs(w)))
+        return w / s, s, c0
+
+    @cached_property
     def area(self) -> float:
-        v = self._vertices - self._vertices.mean(axis=0)
-        x, y = v[:, 0], v[:, 1]
-        return float(0.5 * np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y))
+        """Area by the shoelace formula.
+
+        Raises
+        ------
+        GeometryError
+            If the area is outside the float range (a part of size 1e160 has
+            area ~1e320), though the polygon itself is representable.
+        """
+        w, s, _ = self._unit_frame
+        x, y = w[:, 0], w[:, 1]
+        a = float(0.5 * np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y))
+        with np.errstate(over="ignore", under="ignore"):
+            out = float(np.float64(a) * s * s)
+        if not math.isfinite(out) or out <= 0:
+            raise GeometryError(f"coordinates out of range: the area ({a:.6g} * {s:.6g}^2) is not a float")
+        return out
 
     @cached_property
     def centroid(self) -> np.ndarray:
         """Area centroid, ``(2,)`` float."""
-        c0 = self._vertices.mean(axis=0)
-        v = self._vertices - c0
-        x, y = v[:, 0], v[:, 1]
+        w, s, c0 = self._unit_frame
+        x, y = w[:, 0], w[:, 1]
         x1, y1 = np.roll(x, -1), np.roll(y, -1)
         cr = x * y1 - x1 * y
         a = cr.sum() / 2
         c = np.array([np.sum((x + x1) * cr), np.sum((y + y1) * cr)]) / (6 * a)
-        return _readonly(c + c0)
+        return _readonly(c * s + c0)
 
     @cached_property
     def radius(self) -> float:
@@ -446,21 +547,27 @@ class Polygon:
     @cached_property
     def n_parallel_pairs(self) -> int:
         """``p``: the number of pairs of parallel edges (Lemma 1 of Rao & Goldberg)."""
-        o = np.sort(self.edge_orientations)
+        # Raw orientations, not edge_orientations: its snap of [pi - ANGLE_TOL, pi)
+        # to 0 would shrink the wrap-around gap and call two adjacent edges
+        # that turn by more than ANGLE_TOL (kept by the hull) parallel.
+        o = np.sort(np.remainder(self.edge_directions, math.pi))
         gaps = np.diff(np.append(o, o[0] + math.pi))
         return int(np.count_nonzero(gaps <= ANGLE_TOL))
 
     # -- transformations (each returns a new polygon) ------------------------------
     def translated(self, offset) -> "Polygon":
+        """The polygon moved by ``offset``, ``(2,)`` float."""
         return Polygon(self._vertices + np.asarray(offset, float))
 
     def rotated(self, angle: float, about=(0.0, 0.0)) -> "Polygon":
+        """The polygon turned counter-clockwise by ``angle`` radians about the point ``about``."""
         c, s = math.cos(angle), math.sin(angle)
         r = np.array([[c, -s], [s, c]])
         o = np.asarray(about, float)
         return Polygon((self._vertices - o) @ r.T + o)
 
     def scaled(self, factor: float) -> "Polygon":
+        """The polygon with every coordinate multiplied by ``factor > 0`` (about the origin)."""
         if not (math.isfinite(factor) and factor > 0):
             raise GeometryError(f"scale factor must be a positive finite number, got {factor}")
         return Polygon(self._vertices * factor)
@@ -470,4 +577,5 @@ class Polygon:
         return Polygon(-self._vertices)
 
     def to_list(self) -> list[list[float]]:
+        """Vertices as nested Python lists (what the files hold)."""
         return self._vertices.tolist()

@@ -97,3 +97,21 @@ def test_bad_function_files_exit_2_one_line(tmp_path, capsys, content, needle):
 def test_missing_file_exit_2(tmp_path, capsys):
     code, out, err = run(["validate", str(tmp_path / "nope.json")], capsys)
     assert code == 2 and "does not exist" in err and err.count("\n") == 1
+
+
+def test_too_thin_function_is_answered_not_rejected(tmp_path, capsys):
+    from tests.test_validity import THIN_PARALLELOGRAM
+
+    code, out, err = run(["validate", str(write(tmp_path, {"pieces": THIN_PARALLELOGRAM}))], capsys)
+    assert code == 0 and err == ""
+    res = json.loads(out)
+    assert res["valid"] is False and "thinner than the length tolerance" in res["reasons"][0]
+
+
+@pytest.mark.parametrize("command", ["validate", "diameter"])
+def test_deeply_nested_json_is_a_format_error(tmp_path, capsys, command):
+    # json recurses once per level; 100000 levels is a RecursionError inside json.loads
+    f = write(tmp_path, "[" * 100000 + "]" * 100000)
+    code, out, err = run([command, str(f)], capsys)
+    assert code == 2 and out == ""
+    assert len(err.strip().splitlines()) == 1 and "nested too deeply" in err

@@ -139,3 +139,14 @@ def test_integral_is_perimeter():
     for pts in list(shapes.ALL.values()) + list(shapes.HARD.values()):
         P = Polygon(pts)
         assert diameter_function(P).integral() == pytest.approx(P.perimeter, rel=1e-13)
+
+
+def test_diameter_function_rejects_assignment_and_still_caches():
+    d = diameter_function(Polygon(shapes.ALL[sorted(shapes.ALL)[0]]))
+    for name in ("polygon", "_phi", "_l", "_alpha", "_t", "transitions", "new_name"):
+        with pytest.raises(AttributeError, match="immutable"):
+            setattr(d, name, None)
+    with pytest.raises(AttributeError, match="immutable"):
+        del d.polygon
+    assert d.minima is d.minima and "minima" in d.__dict__  # cached_property still caches
+    assert d.polygon is not None

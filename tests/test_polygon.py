@@ -184,3 +184,83 @@ def test_shuffled_large_convex_polygon():
     Q = Polygon(np.random.default_rng(0).permutation(pts))
     assert Q.hull_used and not P.hull_used
     np.testing.assert_array_equal(P.vertices, Q.vertices)
+
+
+# -- extreme coordinate ranges: the hull works on scale-free angles ------------------------
+@pytest.mark.parametrize("s", [1e155, 1e160, 1e300, 1e-300, 1e-200])
+@pytest.mark.parametrize("interior", [False, True])
+def test_triangles_at_extreme_scales_keep_their_vertices(s, interior):
+    import warnings
+
+    unit = np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]])
+    pts = unit * s
+    if interior:  # not convex as given: the full hull path, not the fast one
+        pts = np.vstack([pts, [[0.25 * s, 0.25 * s]], pts[:1]])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # an overflowing product would warn
+        P = Polygon(pts)
+        d = __import__("shapediam").diameter_function(P)
+        phi = np.linspace(0, math.pi, 97)
+        vals = d(phi)
+    assert P.n == 3 and P.hull_used == interior
+    assert np.array_equal(np.sort(P.vertices, axis=0), np.sort(unit * s, axis=0))
+    ref = __import__("shapediam").diameter_function(Polygon(unit))
+    assert np.allclose(vals / s, ref(phi), rtol=1e-12, atol=0)
+    assert (d.Z, d.m, d.k) == (ref.Z, ref.m, ref.k)
+    assert P.centroid / s == pytest.approx([1 / 3, 1 / 3], rel=1e-12)
+
+
+def test_area_out_of_float_range_is_a_clear_error():
+    assert Polygon([[0, 0], [1e150, 0], [0, 1e150]]).area == pytest.approx(0.5e300, rel=1e-12)
+    with pytest.raises(GeometryError, match="out of range"):
+        Polygon([[0, 0], [1e160, 0], [0, 1e160]]).area
+    with pytest.raises(GeometryError, match="out of range"):
+        Polygon([[0, 0], [1e-300, 0], [0, 1e-300]]).area
+
+
+def test_points_spanning_more_than_a_float_are_a_clear_error():
+    with pytest.raises(GeometryError, match="out of range"):
+        Polygon([[-1e308, 0], [1e308, 0], [0, 1e308]])
+
+
+# -- immutability -------------------------------------------------------------------------
+def test_polygon_rejects_assignment_and_still_caches():
+    import copy
+    import pickle
+
+    P = Polygon(shapes.UNIT_SQUARE)
+    for name in ("_vertices", "_hull_used", "vertices", "perimeter", "anything"):
+        with pytest.raises(AttributeError, match="immutable"):
+            setattr(P, name, None)
+    with pytest.raises(AttributeError, match="immutable"):
+        del P._vertices
+    assert P.perimeter == pytest.approx(4.0) and "perimeter" in P.__dict__  # cached_property still caches
+    assert P.edges is P.edges
+    for Q in (copy.copy(P), copy.deepcopy(P), pickle.loads(pickle.dumps(P))):
+        assert np.array_equal(Q.vertices, P.vertices) and Q.hull_used == P.hull_used
+        with pytest.raises(AttributeError):
+            Q._vertices = None
+
+
+# -- one collinearity rule: the hull's turn test is diameter.py's parallelism test ----------
+@pytest.mark.parametrize("rotation", [0.0, 0.3, math.pi / 2, math.pi - 5e-10, math.pi, 2 * math.pi - 5e-10])
+def test_hull_and_diameter_function_agree_on_near_collinear_turns(rotation):
+    from shapediam import diameter_function
+    from shapediam.tolerance import ANGLE_TOL
+
+    for f in (0.5, 0.999, 1.0, 1.001, 1.01, 2.0, 10.0):
+        t = f * ANGLE_TOL
+        pts = np.array([[0, 0], [1, 0], [1 + math.cos(t), math.sin(t)], [1.5, 1], [0.2, 1.3]])
+        c, s = math.cos(rotation), math.sin(rotation)
+        P = Polygon(pts @ np.array([[c, s], [-s, c]]))
+        d = diameter_function(P)
+        turn = np.remainder(np.diff(np.append(P.edge_directions, P.edge_directions[0])), 2 * math.pi)
+        # every kept vertex turns by more than ANGLE_TOL (measured as diameter.py measures) ...
+        assert np.all(turn > ANGLE_TOL)
+        # ... so no two adjacent edges fall into one orientation class
+        assert d.Z == P.n - P.n_parallel_pairs == d.m + d.k
+        # off the exact boundary (f = 1, where rounding decides) the count is known
+        if f < 1.0:
+            assert P.n == 4  # the hair's-breadth turn is dropped
+        elif f > 1.0:
+            assert P.n == 5

@@ -437,3 +437,63 @@ def test_polygon_with_diameter_function_raises_with_reasons():
     with pytest.raises(InvalidDiameterFunctionError, match="slope jumps down") as info:
         polygon_with_diameter_function(downward_kink_counterexample())
     assert len(info.value.reasons) == 1
+
+
+# -- review fixes ------------------------------------------------------------------------------
+# A thin parallelogram's function: transitions 0.437 and 2.965, slope jumps 4.85e-9 and 1.29
+# (the reviewer's case; its polygon would be ~2.4e-9 wide for a size of 0.65).
+THIN_PARALLELOGRAM = [
+    {"start": 0.0, "end": 0.43694397267150126, "l": 0.645459932289619, "alpha": -1.3940807894903755},
+    {"start": 0.43694397267150126, "end": 2.9648771184507874, "l": 0.645459936258367, "alpha": -1.394080793821406},
+    {"start": 2.9648771184507874, "end": 3.141592653589793, "l": 0.645459932289619, "alpha": 1.7475118640994176},
+]
+
+
+def test_too_thin_positive_function_is_invalid_with_a_reason_not_an_error():
+    v = validate_diameter_function(THIN_PARALLELOGRAM)
+    assert not v.valid and v.polygon is None
+    assert len(v.reasons) == 1 and "thinner than the length tolerance" in v.reasons[0]
+    assert np.all(v.slope_jumps > 0)  # positive jumps: the function is well formed
+    # the same shape 1000 times thicker is realised and certified
+    w = validate_diameter_function(function_from_slope_jumps(v.transitions, [1e3 * v.slope_jumps[0], v.slope_jumps[1]]))
+    assert w.valid and w.comparison.equal
+
+
+def test_a_left_limit_is_reported_as_one():
+    # d = cos(phi) on [0, pi): d(0) = 1, and it falls to -1 as phi -> pi from the left.
+    v = validate_diameter_function([{"start": 0.0, "end": PI, "l": 1.0, "alpha": 0.0}])
+    assert "not positive: d(pi-) = -1" in v.reasons
+    assert not any("d(0) = -1" in r for r in v.reasons + v.printed.reasons)
+    f = parse_function({"pieces": [{"start": 0.0, "end": PI, "l": 1.0, "alpha": 0.0}]})
+    assert f(0.0) == pytest.approx(1.0) and f(PI - 1e-12) == pytest.approx(-1.0)
+    # on S^1 the trough at pi is a value there, not a limit
+    v2 = validate_diameter_function([{"start": 0.0, "end": 2 * PI, "l": 1.0, "alpha": 0.0}])
+    assert "not positive: d(3.14159) = -1" in v2.reasons
+    # and the period failure is reported where the difference is, not at a zero of it
+    per = [r for r in v2.reasons if r.startswith("not period pi")]
+    assert per and "= -2 at" in per[0]
+
+
+def test_construction_names_import_from_validity_in_either_order():
+    import subprocess
+    import sys
+
+    import shapediam.construction as c
+    import shapediam.validity as v
+
+    for name in c.__all__:
+        assert getattr(v, name) is getattr(c, name) and name in v.__all__
+    for first in ("shapediam.construction", "shapediam.validity"):
+        code = (f"import {first}; from shapediam.validity import polygon_from_slope_jumps, compare_functions, "
+                "printed_construction; from shapediam.construction import PrintedConstruction")
+        subprocess.run([sys.executable, "-c", code], check=True)
+
+
+def test_tiny_edge_absorbed_by_two_long_edges_at_a_small_angle():
+    # The two long edges are 1e-4 rad apart (sin 1e-4: far above ANGLE_TOL, the
+    # tolerance policy's "parallel"); the tiny jump's closure shift (~1e-8) fits
+    # in them, so the function is realised and certified.
+    f = function_from_slope_jumps([0.0, 1e-4, PI / 2], [1.0, 1.0, 1e-12])
+    v = validate_diameter_function(f)
+    assert v.valid and v.comparison.equal
+    assert compare_functions(f, diameter_function(v.polygon)).equal
