@@ -68,7 +68,7 @@ def timed(fn, cap):
 
 def main(quick: bool = False):
     cap = 5.0 if quick else 60.0
-    qs = list(range(4, 11)) if quick else list(range(4, 21)) + [24, 28, 32, 40]
+    qs = list(range(4, 11)) if quick else list(range(4, 21)) + [24, 28, 32, 40, 48, 56, 64]
     rows = []
     dp_alive = exh_alive = opt_alive = True
     for q in qs:
@@ -76,9 +76,16 @@ def main(quick: bool = False):
         sp = HypothesisSpace(parts, EPS)
         row = {"q": q, "parts": len(parts), "n": g.n}
         # optimal planner
-        if opt_alive:
+        if not opt_alive:
+            break
+        try:
             t_opt, p = best_time(lambda: optimal_plan(parts, EPS, time_limit=cap, space=HypothesisSpace(parts, EPS)),
                                  repeat=1 if q > 12 else 3)
+        except PlanningTimeout:
+            row["t_optimal"] = f">{cap:g}"
+            rows.append(row)
+            break
+        if True:
             row["t_optimal"] = t_opt
             row["len_optimal"] = p.length
             rep = verify_plan(parts, p)
