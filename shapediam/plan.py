@@ -4,6 +4,16 @@ A node is either a grasp (relative gripper rotation ``x`` followed by a
 squeeze and a reading, then the branch whose ``diameter`` is nearest to the
 reading) or a leaf naming the part(s) identified. Planners build these;
 :mod:`shapediam.verify` judges them. Objects are immutable.
+
+Reading a plan file checks more than the shapes of its objects: a node is a
+grasp or a leaf, never both; a leaf names distinct known parts, and its
+``orientations`` name only parts of that leaf; a grasp is a relative
+rotation with ``|x| <= MAX_GRASP`` (two full turns). Larger values are
+rejected rather than reduced: reducing 1e300 modulo pi keeps no significant
+digit, so such a file is an error, not an angle.
+
+A plan for a single part is a root leaf with length 0: nothing needs to be
+measured to name the only part there is.
 """
 
 from __future__ import annotations
@@ -14,7 +24,12 @@ from dataclasses import dataclass, field
 from .errors import FileFormatError
 from .io import read_json, write_json_atomic
 
-__all__ = ["Leaf", "GraspNode", "Plan", "plan_from_json", "plan_to_json", "read_plan", "write_plan"]
+__all__ = ["Leaf", "GraspNode", "Plan", "plan_from_json", "plan_to_json", "read_plan", "write_plan", "MAX_GRASP"]
+
+# Largest relative rotation a plan file may give (radians). Planners write
+# angles in [0, pi); allowing two full turns accepts any sensible writer
+# (e.g. signed angles or [0, 2 pi)) while keeping full float precision.
+MAX_GRASP = 4 * math.pi
 
 
 @dataclass(frozen=True)
@@ -69,7 +84,7 @@ class Plan:
 
     @property
     def length(self) -> int:
-        """Most grasps on any root-to-leaf path (the first grasp included)."""
+        """Most grasps on any root-to-leaf path (the first grasp included; 0 for a root leaf)."""
         return depth(self.root)
 
     def to_json(self) -> dict:
@@ -100,6 +115,8 @@ def _node_from_json(obj, names: set[str], where: str, intern: dict | None = None
 def _node_from_json_raw(obj, names: set[str], where: str, intern: dict):
     if not isinstance(obj, dict):
         raise FileFormatError(f"plan file: {where} is not an object")
+    if "leaf" in obj and "grasp" in obj:
+        raise FileFormatError(f"plan file: {where} has both 'leaf' and 'grasp'")
     if "leaf" in obj:
         leaf = obj["leaf"]
         if not isinstance(leaf, list) or not leaf or not all(isinstance(s, str) for s in leaf):
@@ -107,15 +124,22 @@ def _node_from_json_raw(obj, names: set[str], where: str, intern: dict):
         unknown = [s for s in leaf if s not in names]
         if unknown:
             raise FileFormatError(f"plan file: {where}.leaf names unknown part(s) {unknown}")
+        if len(set(leaf)) != len(leaf):
+            raise FileFormatError(f"plan file: {where}.leaf repeats a part name: {leaf}")
         ori = obj.get("orientations")
         if ori is not None:
             if not isinstance(ori, list) or not all(isinstance(o, dict) and "part" in o and "phi" in o for o in ori):
                 raise FileFormatError(f"plan file: {where}.orientations must be a list of {{part, phi}}")
+            stray = [o["part"] for o in ori if o["part"] not in leaf]
+            if stray:
+                raise FileFormatError(f"plan file: {where}.orientations name part(s) not in the leaf: {stray}")
             ori = tuple((str(o["part"]), _number(o["phi"], f"{where}.orientations.phi")) for o in ori)
         node = Leaf(tuple(leaf), ori)
         return intern.setdefault(node, node)
     if "grasp" in obj:
         x = _number(obj["grasp"], f"{where}.grasp")
+        if abs(x) > MAX_GRASP:
+            raise FileFormatError(f"plan file: {where}.grasp must be a relative rotation with |x| <= 4 pi, got {x!r}")
         br = obj.get("branches")
         if not isinstance(br, list) or not br:
             raise FileFormatError(f"plan file: {where}.branches must be a non-empty list")

@@ -15,6 +15,18 @@ followed (the squeeze resets the orientation to a fixed point, so errors do
 not accumulate). :func:`rotation_tolerance` bisects for the largest r a plan
 survives; ``rotation_margin`` is the cheaper guarantee "no squeeze changes at
 all" (distance to the nearest step boundary).
+
+Grasps on a step boundary: where ``|phi + x - boundary| <= ANGLE_TOL`` the
+step hit is decided by float rounding, so both steps are followed and the
+plan must be correct either way (``rotation_margin`` is then <= ANGLE_TOL).
+
+Leaf orientations: when a leaf lists ``orientations``, the part's true final
+jaw orientation must be among those listed for it (to ANGLE_TOL, mod pi);
+a leaf reached without any grasp (one-part plans) has an unknown orientation
+and may not list any. spec.md defines a plan's correctness by the names its
+leaves reach, so ``correct`` keeps that meaning and wrong orientation claims
+are reported apart (``orientations_correct``, ``orientation_failures``);
+``shapediam verify`` exits 1 on either.
 """
 
 from __future__ import annotations
@@ -27,10 +39,21 @@ import numpy as np
 from .errors import InvalidInputError
 from .graph import PartLibrary
 from .plan import GraspNode, Leaf, Plan
+from .tolerance import ANGLE_TOL, BOUNDARY_MARGIN, orientations_close
 
 __all__ = ["VerificationReport", "Failure", "verify_plan", "reading_branches", "noise_tolerance", "rotation_tolerance"]
 
 PI = math.pi
+
+# A grasp this close to a step boundary hits a step decided by float
+# rounding (ANGLE_TOL is the policy's "same angle"), so both are followed.
+BOUNDARY_TIE = ANGLE_TOL
+# Resolution of the rotation-tolerance bisection, in radians: planners keep
+# grasps BOUNDARY_MARGIN away from boundaries, so finer values say nothing.
+ROTATION_RESOLUTION = BOUNDARY_MARGIN
+# Relative resolution of the noise-tolerance bisection (a fraction of eps),
+# chosen as fine as the rotation one.
+NOISE_RESOLUTION = BOUNDARY_MARGIN
 
 
 @dataclass(frozen=True)
@@ -78,6 +101,13 @@ class VerificationReport:
         Largest sensor error bound the plan survives, with ``tolerances=True``.
     shared_leaves : list of tuple of str
         Reachable leaves naming several parts.
+    hull_used : list of str
+        Parts given as non-convex point sets, whose convex hull was used.
+    orientations_correct : bool or None
+        Whether every reached leaf that lists ``orientations`` lists the
+        part's true final orientation (None: no reached leaf lists any).
+    orientation_failures : list of Failure
+        The leaves whose orientation claims are wrong (at most ``max_failures``).
     """
 
     correct: bool
@@ -91,12 +121,17 @@ class VerificationReport:
     eps: float = 0.0
     rotation_tolerance: float | None = None
     noise_tolerance: float | None = None
+    hull_used: list = field(default_factory=list)
+    orientations_correct: bool | None = None
+    orientation_failures: list = field(default_factory=list)
 
     def to_json(self) -> dict:
         return {"correct": self.correct, "max_grasps": self.max_grasps, "mean_grasps": self.mean_grasps,
                 "rotation_margin": self.rotation_margin, "rotation_tolerance": self.rotation_tolerance,
                 "noise_tolerance": self.noise_tolerance, "eps": self.eps, "paths": self.n_paths,
-                "shared_leaves": [list(s) for s in self.shared_leaves],
+                "shared_leaves": [list(s) for s in self.shared_leaves], "hull_used": list(self.hull_used),
+                "orientations_correct": self.orientations_correct,
+                "orientation_failures": [f.to_json() for f in self.orientation_failures],
                 "n_failures": self.n_failures, "failures": [f.to_json() for f in self.failures]}
 
 
@@ -189,6 +224,20 @@ def verify_plan(parts, plan: Plan, eps: float | None = None, max_failures: int =
                     shared.add(tuple(sorted(node.parts)))
                 if name not in node.parts:
                     fail(interval, trace, node.parts, "wrong leaf")
+                elif node.orientations is not None:
+                    listed = [o for p_, o in node.orientations if p_ == name]
+                    reason = None
+                    if phi is None:
+                        reason = "leaf lists orientations but no grasp was made: the orientation is unknown"
+                    elif not any(orientations_close(phi, o) for o in listed):
+                        reason = f"final orientation {phi!r} of {name!r} is not among the leaf's orientations {listed}"
+                    if reason is not None:
+                        rep.orientations_correct = False
+                        if len(rep.orientation_failures) < max_failures:
+                            rep.orientation_failures.append(
+                                Failure(name, interval, tuple(trace), tuple(node.parts), reason))
+                    elif rep.orientations_correct is None:
+                        rep.orientations_correct = True
                 return
             theta = phi + node.grasp
             s = int(tf.step_index(theta))
@@ -196,7 +245,7 @@ def verify_plan(parts, plan: Plan, eps: float | None = None, max_failures: int =
             b1 = tf.step_ends[s]
             t = float(np.remainder(theta - b0, PI))
             margin[0] = min(margin[0], t, float(b1 - b0) - t)
-            for s2 in _steps_in_window(tf, theta, rotation_error):
+            for s2 in _steps_in_window(tf, theta, max(rotation_error, BOUNDARY_TIE)):
                 walk_after(node, s2, trace, interval, depth + 1)
 
         def walk_after(node, s, trace, interval, depth):
@@ -215,7 +264,7 @@ def verify_plan(parts, plan: Plan, eps: float | None = None, max_failures: int =
         visited: set = set()
         root = plan.root
         if isinstance(root, Leaf):
-            walk(root, 0.0, [], (0.0, PI), 0)
+            walk(root, None, [], (0.0, PI), 0)
             mean_parts.append(0.0)
             continue
         x0 = root.grasp
@@ -230,6 +279,7 @@ def verify_plan(parts, plan: Plan, eps: float | None = None, max_failures: int =
     rep.mean_grasps = float(np.mean(mean_parts))
     rep.rotation_margin = None if margin[0] == math.inf else float(margin[0])
     rep.shared_leaves = sorted(shared)
+    rep.hull_used = [n for n, P in zip(lib.names, lib.polygons) if P.hull_used]
     if check_shared and shared:
         _check_shared(lib, index, shared, eps, rep, fail_cls=Failure, max_failures=max_failures)
     if tolerances and rep.correct:
@@ -260,7 +310,25 @@ def _steps_in_window(tf, theta: float, r: float) -> list[int]:
     return sorted(out)
 
 
-def rotation_tolerance(parts, plan: Plan, eps: float | None = None, rel: float = 1e-6) -> float:
+def _largest_passing(ok, lo: float, hi: float, resolution: float) -> float:
+    """Bisection for the largest value in ``[lo, hi]`` with ``ok`` true.
+
+    ``ok`` must be monotone (true up to some value, false after) and true at
+    ``lo``; returns ``hi`` when it holds there, else a value within
+    ``resolution`` below the switch.
+    """
+    if ok(hi):
+        return hi
+    while hi - lo > resolution:
+        mid = (lo + hi) / 2
+        if ok(mid):
+            lo = mid
+        else:
+            hi = mid
+    return lo
+
+
+def rotation_tolerance(parts, plan: Plan, eps: float | None = None, rel: float = ROTATION_RESOLUTION) -> float:
     """Largest gripper-rotation error (radians) under which the plan stays correct.
 
     Monotone in the error (a wider window only adds steps), so bisection on
@@ -274,16 +342,7 @@ def rotation_tolerance(parts, plan: Plan, eps: float | None = None, rel: float =
 
     if not ok(0.0):
         return 0.0
-    lo, hi = 0.0, PI / 2
-    if ok(hi):
-        return hi
-    while hi - lo > rel:
-        mid = (lo + hi) / 2
-        if ok(mid):
-            lo = mid
-        else:
-            hi = mid
-    return lo
+    return _largest_passing(ok, 0.0, PI / 2, rel)
 
 
 def _noise_free_length(root: GraspNode, s: int, tf) -> int:
@@ -315,29 +374,19 @@ def _sigma_equivalent_somewhere(lib: PartLibrary, pa: int, pb: int, threshold: f
                if abs(lib.diameters[u] - lib.diameters[v]) <= threshold)
 
 
-def noise_tolerance(parts, plan: Plan, rel: float = 1e-6) -> float:
+def noise_tolerance(parts, plan: Plan, rel: float = NOISE_RESOLUTION) -> float:
     """Largest sensor error bound under which the plan is still correct.
 
     Correctness is monotone in eps (a larger bound only adds branches), so
-    bisection on :func:`verify_plan` finds it; returns 0.0 when the plan fails
-    already at a vanishing eps.
+    bisection on :func:`verify_plan` finds it to ``rel`` times the plan's eps;
+    returns 0.0 when the plan fails already at ``rel`` times its eps.
     """
     lib = parts if isinstance(parts, PartLibrary) else PartLibrary(parts)
 
     def ok(e):
         return verify_plan(lib, plan, eps=e, max_failures=0, check_shared=False).correct
 
-    lo, hi = 0.0, lib.scale
-    if ok(hi):
-        return hi
     tiny = plan.eps * rel
     if not ok(tiny):
         return 0.0
-    lo = tiny
-    while hi - lo > rel * max(plan.eps, lo):
-        mid = (lo + hi) / 2
-        if ok(mid):
-            lo = mid
-        else:
-            hi = mid
-    return lo
+    return _largest_passing(ok, tiny, lib.scale, rel * plan.eps)

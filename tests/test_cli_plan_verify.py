@@ -73,3 +73,40 @@ def test_verify_malformed_plan_exits_2(parts_file, tmp_path):
     bad.write_text("{not json")
     r = run("verify", parts_file, bad)
     assert r.returncode == 2 and "Traceback" not in r.stderr
+
+
+def test_verify_reports_rotation_and_noise_tolerance_by_default(parts_file, tmp_path):
+    out = tmp_path / "plan.json"
+    assert run("plan", parts_file, "--eps", "1e-3", "-o", out).returncode == 0
+    rep = json.loads(run("verify", parts_file, out).stdout)
+    # Fig. 12's plan (sensor-mode angle): survives 9.2 degrees and readings off by 0.25
+    assert 0.15 < rep["rotation_tolerance"] < 0.17 and rep["rotation_tolerance"] <= math.pi / 2
+    assert abs(rep["noise_tolerance"] - 0.25) < 1e-3
+    assert rep["rotation_margin"] > 0 and rep["hull_used"] == [] and rep["orientations_correct"] is True
+    fast = json.loads(run("verify", parts_file, out, "--no-tolerances").stdout)
+    assert fast["rotation_tolerance"] is None and fast["noise_tolerance"] is None
+
+
+def test_plan_and_verify_say_when_a_hull_was_used(tmp_path):
+    p = tmp_path / "parts.json"
+    p.write_text(json.dumps({"parts": [
+        {"name": "dented", "vertices": [[0, 0], [2, 0], [1, 0.3], [2, 2], [0, 2]]},
+        {"name": "house", "vertices": shapes.HOUSE}]}))
+    out = tmp_path / "plan.json"
+    r = run("plan", p, "--eps", "1e-3", "-o", out)
+    assert r.returncode == 0, r.stderr
+    assert json.loads(out.read_text())["hull_used"] == ["dented"]
+    v = run("verify", p, out, "--no-tolerances")
+    assert v.returncode == 0 and json.loads(v.stdout)["hull_used"] == ["dented"]
+
+
+def test_verify_exits_1_when_leaf_orientations_are_wrong(parts_file, tmp_path):
+    out = tmp_path / "plan.json"
+    assert run("plan", parts_file, "--eps", "1e-3", "-o", out).returncode == 0
+    plan = json.loads(out.read_text())
+    leaf = plan["root"]["branches"][0]["node"]["branches"][0]["node"]
+    leaf["orientations"] = [{"part": p, "phi": 1.0} for p in leaf["leaf"]]
+    out.write_text(json.dumps(plan))
+    v = run("verify", parts_file, out, "--no-tolerances")
+    rep = json.loads(v.stdout)
+    assert v.returncode == 1 and rep["correct"] and rep["orientations_correct"] is False

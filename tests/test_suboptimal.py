@@ -99,7 +99,14 @@ def test_paper_G_eps_plan_fails_under_the_reading_model_counterexample():
     res = suboptimal(parts, eps)
     assert verify_plan(parts, res.plan).correct
     assert res.plan.extras["indistinguishable"] == [["A", "B"]]
-    assert res.plan.extras["sigma_equivalent"]
+    # ... but only eps-confusable, not truly sigma-equivalent: reported once
+    # per part pair, apart from the exact ones, with the threshold used.
+    assert res.plan.extras["sigma_equivalent"] == []
+    (conf,) = res.plan.extras["eps_confusable"]
+    assert conf["parts"] == ["A", "B"] and conf["threshold"] >= 2 * eps
+    # each pair of stable orientations of the two squares is a witness, once
+    assert sorted(map(tuple, conf["witnesses"])) == [(0.0, 0.0), (0.0, math.pi / 2), (math.pi / 2, 0.0),
+                                                     (math.pi / 2, math.pi / 2)]
 
 
 def test_paper_planner_cannot_partition_a_chain_package_uses_overlapping_cells():
@@ -131,6 +138,15 @@ def test_fig10_sigma_equivalent_pair_told_apart_by_a_longer_plan():
     assert g.sigma_equivalent_pairs()
     paper = suboptimal(parts, eps, variant="paper")
     assert paper.plan.extras["indistinguishable"] == [["P1", "P2"]]  # shares a leaf, as the paper says
+    # The pair is sigma-equivalent only up to the spread (0.268), not exactly:
+    # the plan reports it as eps-confusable, with the one witness (0, 0).
+    assert paper.plan.extras["sigma_equivalent"] == []
+    assert [c["witnesses"] for c in paper.plan.extras["eps_confusable"]] == [[[0.0, 0.0]]]
+    # The paper variant's plan fails the reading model (threshold eps, not
+    # 2 eps: row RG-3.4-Geps): some readings lead P1 and P2 to wrong leaves.
+    rp = verify_plan(parts, paper.plan)
+    assert not rp.correct and {f.reason for f in rp.failures} == {"wrong leaf"}
+    assert {f.part for f in rp.failures} == {"P1", "P2"}
     # sigma-equivalence at (0, 0) does not survive migration: the package
     # plan moves both parts off their witnessing orientations first.
     res = suboptimal(parts, eps / 2)
@@ -141,6 +157,7 @@ def test_fig10_sigma_equivalent_pair_told_apart_by_a_longer_plan():
 def test_online_strategy_as_printed_agrees_with_the_tree_without_noise():
     parts = fig12_parts()
     res = suboptimal(parts, 1e-3, variant="paper")
+    assert verify_plan(parts, res.plan).correct  # the tree the on-line loop shadows
     lib = res.graph.library
     for pi, name in enumerate(lib.names):
         tf = lib.transfer[pi]

@@ -106,3 +106,93 @@ def test_every_suboptimal_plan_on_canonical_parts_verifies():
             rep = verify_plan(parts, p)
             assert rep.correct, rep.failures[:1]
             assert noise_tolerance(parts, p) >= eps * (1 - 1e-5)  # bisection resolution
+
+
+def _boundary_plan(x):
+    """Fig. 1's plan with the triangle/house branch rotated by ``x``."""
+    node = GraspNode(float(x), ((1.0, Leaf(("triangle",))), (1.5, Leaf(("house",)))))
+    root = GraspNode(0.0, ((1.0, node), (1.5, GraspNode(PI / 2, ((1.0, Leaf(("house",))), (1.5, Leaf(("square",))))))))
+    return Plan(1e-3, "hand", ("triangle", "house", "square"), root)
+
+
+def test_grasp_on_a_step_boundary_follows_both_steps():
+    import numpy as np
+
+    from shapediam.squeeze import transfer_function
+    from shapediam.tolerance import ANGLE_TOL
+
+    # The house rests at 90 degrees after the first grasp (diameter 1); a
+    # rotation by x = 1.8925468811915387 puts it exactly on the boundary
+    # 0.3218 (+ pi) of its steps: below it the house squeezes to 0 (diameter
+    # 1.5, correct), above it stays at 90 degrees (diameter 1, named
+    # "triangle"). Rounding must not decide: every ulp near x fails.
+    tf = transfer_function(Polygon(shapes.HOUSE))
+    x_b = float(tf.boundaries[0] + PI - PI / 2)
+    assert abs(x_b - 1.8925468811915387) < 1e-15
+    x = x_b
+    for _ in range(4):
+        x = float(np.nextafter(x, -9))
+    for _ in range(9):
+        rep = verify_plan(fig12_parts(), _boundary_plan(x))
+        assert not rep.correct and {f.part for f in rep.failures} == {"house"}
+        assert rep.rotation_margin <= ANGLE_TOL
+        x = float(np.nextafter(x, 9))
+    # Clear of the boundary by more than ANGLE_TOL on the good side: correct.
+    rep = verify_plan(fig12_parts(), _boundary_plan(x_b - 10 * ANGLE_TOL))
+    assert rep.correct and 9 * ANGLE_TOL < rep.rotation_margin < 11 * ANGLE_TOL
+    assert not verify_plan(fig12_parts(), _boundary_plan(x_b + 10 * ANGLE_TOL)).correct
+
+
+def test_one_part_plan_is_a_root_leaf_of_length_0():
+    parts = [("house", Polygon(shapes.HOUSE))]
+    p = suboptimal(parts, 1e-3).plan
+    assert isinstance(p.root, Leaf) and p.length == 0 and p.root.parts == ("house",)
+    rep = verify_plan(parts, p, tolerances=True)
+    assert rep.correct and rep.max_grasps == 0 and rep.mean_grasps == 0.0
+    assert rep.orientations_correct is None
+    # a root leaf cannot know the orientation: claiming one is wrong
+    bad = Plan(1e-3, "hand", ("house",), Leaf(("house",), (("house", 0.0),)))
+    rep = verify_plan(parts, bad)
+    assert rep.correct and rep.orientations_correct is False
+    assert "no grasp" in rep.orientation_failures[0].reason
+
+
+def test_leaf_orientations_are_checked_against_the_true_final_orientations():
+    parts = fig12_parts()
+    p = suboptimal(parts, 1e-3).plan
+    rep = verify_plan(parts, p)
+    assert rep.correct and rep.orientations_correct is True  # the planner's leaves list them
+    # Move one listed orientation of the house by 0.1 rad: that leaf is now wrong.
+    obj = p.to_json()
+
+    def shift(node):
+        if "leaf" in node:
+            for o in node.get("orientations", []):
+                if o["part"] == "house":
+                    o["phi"] += 0.1
+            return
+        for b in node["branches"]:
+            shift(b["node"])
+
+    shift(obj["root"])
+    rep = verify_plan(parts, plan_from_json(obj))
+    assert rep.correct and rep.orientations_correct is False
+    assert {f.part for f in rep.orientation_failures} == {"house"}
+
+
+@pytest.mark.parametrize("root, what", [
+    ({"leaf": ["house"], "grasp": 0.0, "branches": []}, "both"),
+    ({"leaf": ["house", "house"]}, "repeats"),
+    ({"grasp": 1e300, "branches": [{"diameter": 1.0, "node": {"leaf": ["house"]}}]}, "4 pi"),
+    ({"leaf": ["house"], "orientations": [{"part": "square", "phi": 0.0}]}, "not in the leaf"),
+])
+def test_plan_file_structure_errors(root, what):
+    with pytest.raises(FileFormatError, match=what):
+        plan_from_json({"eps": 1e-3, "parts": ["house", "square"], "root": root})
+
+
+def test_hull_used_is_reported():
+    nonconvex = [[0, 0], [2, 0], [1, 0.2], [1, 1.7320508]]  # (1, 0.2) is inside
+    parts = [("t", Polygon(nonconvex)), ("house", Polygon(shapes.HOUSE))]
+    p = suboptimal(parts, 1e-3).plan
+    assert verify_plan(parts, p).hull_used == ["t"]

@@ -37,5 +37,7 @@ def run(args) -> int:
     plan = planner(parts, args.eps, **options)
     out = plan.to_json()
     out.setdefault("sigma_equivalent", [])
+    # spec.md: a non-convex part is replaced by its hull, and the output says so.
+    out["hull_used"] = [p.name for p in parts if p.hull_used]
     emit(out, args)
     return 0

@@ -1,4 +1,10 @@
-"""``shapediam verify PARTS PLAN``: exact check of a plan (exit 1 when wrong)."""
+"""``shapediam verify PARTS PLAN``: exact check of a plan (exit 1 when wrong).
+
+By default the report also gives ``rotation_tolerance`` (the largest
+gripper-rotation error the plan survives) and ``noise_tolerance`` (the
+largest sensor error bound), each found by bisection on the exact verifier;
+``--no-tolerances`` skips them (they are then null).
+"""
 
 from __future__ import annotations
 
@@ -13,6 +19,8 @@ def register(sub) -> None:
     p.add_argument("parts", metavar="PARTS", help="parts file (.json)")
     p.add_argument("plan", metavar="PLAN", help="plan file (.json), as written by 'shapediam plan'")
     p.add_argument("--eps", type=positive_float, default=None, help="sensor error bound (default: the plan's eps)")
+    p.add_argument("--no-tolerances", dest="tolerances", action="store_false",
+                   help="skip the bisections for rotation_tolerance and noise_tolerance (reported as null)")
     add_output_option(p)
     p.set_defaults(func=run)
 
@@ -20,6 +28,6 @@ def register(sub) -> None:
 def run(args) -> int:
     parts = read_parts(args.parts)
     plan = read_plan(args.plan)
-    rep = verify_plan(parts, plan, eps=args.eps)
+    rep = verify_plan(parts, plan, eps=args.eps, tolerances=args.tolerances)
     emit(rep.to_json(), args)
-    return 0 if rep.correct else 1
+    return 0 if rep.correct and rep.orientations_correct is not False else 1

@@ -47,6 +47,7 @@ import numpy as np
 from ..errors import InvalidInputError
 from ..graph import PartLibrary, StableDiameterGraph, _atom_interval, _atom_mids, distinct_values, group_by_threshold
 from ..plan import GraspNode, Leaf, Plan
+from ..tolerance import length_tol
 from . import angles
 
 __all__ = ["plan", "suboptimal", "SuboptimalResult", "run_online", "VARIANTS"]
@@ -460,10 +461,11 @@ def suboptimal(parts, eps: float, *, variant: str = "package", angle: str = "sen
         vs = [v.id for v in g.vertices]
         root = b._cell_node(float(first_grasp), vs, lib.diameters[vs], {v: [v] for v in vs}, frozenset())
         q_prime = max(len(ch) for ch in cell_children(lib.diameters[vs], eps, lib.scale)[1])
-    sig = []
-    for u, v in g.sigma_equivalent_pairs():
-        a, c = g.vertices[u], g.vertices[v]
-        sig.append({"parts": [a.part, c.part], "phi": [a.phi, c.phi]})
+    if len(lib.names) == 1:
+        # Nothing to tell apart: the plan is a root leaf of length 0 (spec.md's
+        # length counts grasps needed, and the only part needs none).
+        root = Leaf(lib.names)
+    sig, confusable = sigma_equivalence_report(g)
     extras = {
         "variant": variant,
         "angle": angle,
@@ -471,6 +473,7 @@ def suboptimal(parts, eps: float, *, variant: str = "package", angle: str = "sen
         "q_prime": q_prime,
         "n_vertices": g.n,
         "sigma_equivalent": sig,
+        "eps_confusable": confusable,
         "indistinguishable": [list(s) for s in sorted(set(b.stuck_sets))],
         "margins": {"rotation": None if b.rot_margin == math.inf else b.rot_margin,
                     "min_separation": None if b.min_separation == math.inf else b.min_separation},
@@ -478,6 +481,37 @@ def suboptimal(parts, eps: float, *, variant: str = "package", angle: str = "sen
     }
     p = Plan(float(eps), "suboptimal" if variant == "package" else "suboptimal-paper", lib.names, root, extras)
     return SuboptimalResult(p, g, b.lists, dict(b.events), q_prime)
+
+
+def sigma_equivalence_report(g: StableDiameterGraph) -> tuple[list[dict], list[dict]]:
+    """Part pairs no single grasp tells apart from some pair of orientations.
+
+    Returns ``(sigma_equivalent, eps_confusable)``, each a list with one entry
+    per pair of parts: ``{"parts": [a, b], "witnesses": [[phi_a, phi_b], ...],
+    "threshold": t}`` where every witness has an empty resolving set R(e) at
+    threshold ``t`` (3.4 of [1]_). ``sigma_equivalent`` uses the tolerance
+    policy's length tolerance (truly sigma-equivalent at those orientations);
+    ``eps_confusable`` holds the remaining witnesses at the graph's threshold
+    (diameters after every single grasp within it, so readings may not tell
+    them apart), for pairs and orientations not already listed as equivalent.
+    """
+    lib = g.library
+    exact_thr = length_tol(lib.scale)
+    exact: dict[tuple[int, int], list] = {}
+    loose: dict[tuple[int, int], list] = {}
+    for u, v in g.sigma_equivalent_pairs():
+        a, c = g.vertices[u], g.vertices[v]
+        if a.part_index > c.part_index:
+            a, c = c, a
+        key = (a.part_index, c.part_index)
+        target = exact if not lib.resolving_set(a.id, c.id, exact_thr) else loose
+        target.setdefault(key, []).append([float(a.phi), float(c.phi)])
+
+    def rows(d, thr):
+        return [{"parts": [lib.names[k[0]], lib.names[k[1]]], "witnesses": sorted(w), "threshold": float(thr)}
+                for k, w in sorted(d.items())]
+
+    return rows(exact, exact_thr), rows(loose, g.join_threshold)
 
 
 def plan(parts, eps: float, **options) -> Plan:
