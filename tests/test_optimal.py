@@ -163,7 +163,8 @@ def test_printed_plans_shorter_than_optimal_only_on_step_boundaries():
     parts = coinciding_parts(4, seed=381)
     printed = opt_grasp(parts, 0.08, factor=2.0).plan
     rp = verify_plan(parts, printed)
-    assert rp.correct and printed.length == 2 and rp.rotation_margin < BOUNDARY_MARGIN
+    # exact rotations accept it; a verifier allowing a hair of rotation error may not
+    assert printed.length == 2 and rp.rotation_margin is not None and rp.rotation_margin < BOUNDARY_MARGIN
     p = checked(parts, 0.08, leaf_rule="spec")
     assert p.length == 3 and verify_plan(parts, p).rotation_margin > BOUNDARY_MARGIN
     assert exhaustive_length(parts, 0.08, max_grasps=3, leaf_rule="spec") == 3

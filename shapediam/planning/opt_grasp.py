@@ -105,8 +105,9 @@ def _branches(groups, nodes, eps: float, tol: float):
 class _CliqueDP:
     """The DP over all sub-cliques of one maximal clique, on bitmasks."""
 
-    def __init__(self, g: StableDiameterGraph, clique, leaf_rule: str, deadline):
+    def __init__(self, g: StableDiameterGraph, clique, leaf_rule: str, deadline, leaf_orientations: bool = False):
         self.g = g
+        self.leaf_orientations = leaf_orientations
         self.verts = sorted(clique)
         q = len(self.verts)
         if q > 26:
@@ -183,7 +184,11 @@ class _CliqueDP:
         r = self.choice.get(T)
         if r is None:
             names = sorted({lib.vertices[v].part for v in vs}, key=lib.names.index)
-            node = Leaf(tuple(names), tuple((lib.vertices[v].part, float(lib.vertices[v].phi)) for v in vs))
+            # the DP labels a leaf with its clique's original vertices; after the
+            # grasps the part is elsewhere, so those orientations are only
+            # written on request (``leaf_orientations=True``)
+            ori = tuple((lib.vertices[v].part, float(lib.vertices[v].phi)) for v in vs) if self.leaf_orientations else None
+            node = Leaf(tuple(names), ori)
         else:
             row = self.rows[r]
             x = float(row["x"])
@@ -202,7 +207,7 @@ class _CliqueDP:
 
 
 def opt_grasp(parts, eps: float, *, factor: float = 1.0, leaf_rule: str = "text",
-              time_limit: float | None = None) -> OptGraspResult:
+              time_limit: float | None = None, leaf_orientations: bool = False) -> OptGraspResult:
     """Run the printed OPT_GRASP; see the module docstring for the reading used.
 
     Parameters
@@ -215,6 +220,10 @@ def opt_grasp(parts, eps: float, *, factor: float = 1.0, leaf_rule: str = "text"
     leaf_rule : {"text", "pseudocode"}
     time_limit : float, optional
         Seconds; :class:`~shapediam.planning.optimal.PlanningTimeout` when exceeded.
+    leaf_orientations : bool
+        Write each leaf's vertices as its final orientations, as the DP's tree
+        labels them (they are the orientations before the plan's grasps, so a
+        verifier that checks final orientations will reject them).
     """
     if leaf_rule not in LEAF_RULES:
         raise InvalidInputError(f"leaf_rule must be one of {LEAF_RULES}, got {leaf_rule!r}")
@@ -227,7 +236,7 @@ def opt_grasp(parts, eps: float, *, factor: float = 1.0, leaf_rule: str = "text"
     cliques = sorted(g.maximal_cliques, key=lambda c: (float(np.min(lib.diameters[list(c)])),
                                                       float(np.max(lib.diameters[list(c)])), min(c)))
     for C in cliques:
-        dp = _CliqueDP(g, C, leaf_rule, deadline)
+        dp = _CliqueDP(g, C, leaf_rule, deadline, leaf_orientations)
         hC = dp.run()
         subcliques += (1 << dp.q) - 1
         rows += len(dp.rows)
