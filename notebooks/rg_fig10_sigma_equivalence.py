@@ -19,10 +19,13 @@
 # transfer functions have exactly those fixed points. Matching the boundaries
 # of the 0-step and d(0) forces both parts to share the edge at 0 and the sum
 # of the other two edge vectors (`shapediam.equivalence.zonogon_minimum_values`),
-# leaving one free shape parameter for three equalities, so an *exact* pair
-# does not exist in this family; `fig10_pair` finds the pair whose four other
-# stable diameters are closest, and the pair is sigma-equivalent at (0, 0) for
-# every eps at least their spread, as R((u, v)) = empty says in the paper.
+# leaving one free shape parameter for three equalities. A grid search over
+# the family finds no *exact* pair with exactly these three edge orientations
+# (not a proof; and parts with further edge directions, kinks of d, have more
+# parameters and were not searched); `fig10_pair` finds the pair whose four
+# other stable diameters are closest, and the pair is sigma-equivalent at
+# (0, 0) for every eps at least their spread (0.268), as R((u, v)) = empty
+# says in the paper.
 #
 # Below the transfer functions: the graph G(P1, P2) at that eps, with the
 # paper's two maximal cliques {u, v} and a 4-clique whose six R(e) are all

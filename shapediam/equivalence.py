@@ -14,8 +14,9 @@ functions exactly, piece by piece:
   graph's resolving sets use the same comparison with ``tol = threshold``).
 
 :func:`fig10_pair` builds two real polygons for Fig. 10 of [1]_ (fixed points
-{0, 90, 130} and {0, 60, 120} degrees) and explains why they can be
-sigma-equivalent only up to a tolerance.
+{0, 90, 130} and {0, 60, 120} degrees), sigma-equivalent up to a
+tolerance: none with exactly these three edge orientations is found to be
+exactly sigma-equivalent (grid search, not a proof).
 
 References
 ----------
@@ -31,14 +32,23 @@ import numpy as np
 from .diameter import DiameterFunction, diameter_function
 from .polygon import Polygon
 from .squeeze import TransferFunction, transfer_function
-from .tolerance import ANGLE_TOL, REL_TOL, orientations_close
+from .tolerance import ANGLE_TOL, REL_TOL, length_tol, orientations_close
 
 __all__ = ["d_equivalent", "gamma_equivalent", "sigma_equivalent", "fig10_pair", "zonogon_minimum_values"]
 
 PI = math.pi
-# Orientations computed along different routes agree to ~1e-12; 1e3 ANGLE_TOL
-# separates "the same break point" from distinct ones.
-_MERGE = 1e3 * ANGLE_TOL
+# Break points of two parts are "the same" when their orientations agree to
+# ANGLE_TOL (the policy's equal angles; values computed along different
+# routes, e.g. transitions minus a fixed point, agree to ~1e-15 rad).
+_MERGE = ANGLE_TOL
+# Piecewise values and slopes of d compared for d-equivalence: equal when
+# within the policy's length tolerance of the larger part.
+_equal_lengths = length_tol
+# Nelder-Mead stopping rules of the Fig. 10 search: the parameters are an
+# angle (psi, radians) and a length relative to the unit generator (rho),
+# the objective a relative spread; resolving either beyond the policy's
+# tolerances would only chase rounding.
+_FIT_OPTIONS = {"xatol": ANGLE_TOL, "fatol": REL_TOL}
 
 
 def _prep(part):
@@ -81,8 +91,9 @@ def d_equivalent(A, B) -> list[tuple[float, float]]:
             if not _same_breaks(dA.transitions - ba, dB.transitions - bb):
                 continue
             th = _merged_mids(dA.transitions - ba, dB.transitions - bb)
-            if (np.all(np.abs(dA(ba + th) - dB(bb + th)) <= 1e3 * REL_TOL * scale)
-                    and np.all(np.abs(dA.derivative(ba + th) - dB.derivative(bb + th)) <= 1e3 * REL_TOL * scale)):
+            tol = _equal_lengths(scale)
+            if (np.all(np.abs(dA(ba + th) - dB(bb + th)) <= tol)
+                    and np.all(np.abs(dA.derivative(ba + th) - dB.derivative(bb + th)) <= tol)):
                 out.append((float(ba), float(bb)))
     return out
 
@@ -111,7 +122,7 @@ def sigma_equivalent(A, B, tol: float | None = None) -> list[tuple[float, float]
     _, tA = _prep(A)
     _, tB = _prep(B)
     if tol is None:
-        tol = 1e3 * REL_TOL * max(tA.d.scale, tB.d.scale)
+        tol = _equal_lengths(max(tA.d.scale, tB.d.scale))
     out = []
     for ba in tA.fixed_points:
         for bb in tB.fixed_points:
@@ -140,8 +151,11 @@ def zonogon_minimum_values(s1: float, V) -> tuple[np.ndarray, np.ndarray, np.nda
     0-step and equal ``d(0)`` for two such parts force the same ``w_1`` and the
     same sum ``V = w_2 + w_3`` (two lines through V meet the real axis once),
     which leaves 2 degrees of freedom (up to scale: 1) for the 3 equations
-    "the other four stable diameters are equal": exact sigma-equivalence is
-    impossible in this family; it holds up to a tolerance.
+    "the other four stable diameters are equal". A grid search over the
+    family (``tests/test_equivalence.py``) finds no exact solution with
+    exactly these three edge orientations: not a proof, and polygons with
+    further edge directions (kinks of d) have more parameters and are not
+    covered; the pair built here is sigma-equivalent only up to a tolerance.
 
     Returns
     -------
@@ -213,7 +227,7 @@ def fig10_pair(min_ratio: float = 0.05, min_gap_deg: float = 5.0):
 
     grid = [(rho, psi) for rho in np.linspace(0.05, 3.0, 60) for psi in np.linspace(r(90.5), r(119.5), 59)]
     start = min(grid, key=lambda s: (obj(s), s))
-    best = minimize(obj, start, method="Nelder-Mead", options={"xatol": 1e-12, "fatol": 1e-14})
+    best = minimize(obj, start, method="Nelder-Mead", options=_FIT_OPTIONS)
     vals, g1, g2 = split(best.x)
     P1 = zonogon_from_phi_t([0.0, r(90), r(130)], 2 * g1)
     P2 = zonogon_from_phi_t([0.0, r(60), r(120)], 2 * g2)

@@ -29,19 +29,33 @@ from .diameter import width_bruteforce
 from .errors import InvalidInputError
 from .graph import as_library
 from .plan import GraspNode, Leaf, Plan
-from .tolerance import ANGLE_TOL, REL_TOL
+from .tolerance import ANGLE_TOL, length_tol
 
 __all__ = ["squeeze", "execute_plan", "monte_carlo"]
 
 PI = math.pi
 _GOLD = (math.sqrt(5) - 1) / 2
 
+# Walking step of the descent (radians). A resolution of the simulation, not
+# a tolerance: a well of d narrower than this could be stepped over.
+WALK_STEP = 1e-3
+# Distance of the first-order probes that pick the turning direction: 64
+# ANGLE_TOL is far enough for the change of d (slope times probe) to dwarf
+# float rounding of a width, and near enough (6.4e-8 rad) to stay inside the
+# piece of d at phi unless phi is within it of a transition.
+_PROBE = 64 * ANGLE_TOL
+# A width falls when it drops by more than this fraction of REL_TOL times the
+# part size: over _PROBE the fall is about 6e-8 times the slope (in units of
+# the size), so REL_TOL itself would hide slopes below ~0.02; 1e-3 REL_TOL
+# (1e-12 relative) is still 1e4 times above double rounding.
+_FALL_FRACTION = 1e-3
+
 
 def _width(pts, phi):
     return width_bruteforce(pts, np.atleast_1d(phi))
 
 
-def squeeze(points, phi: float, step: float = 1e-3, chunk: int = 64) -> float:
+def squeeze(points, phi: float, step: float = WALK_STEP, chunk: int = 64) -> float:
     """Final jaw orientation (mod pi) after a quasi-static frictionless squeeze.
 
     Parameters
@@ -60,10 +74,10 @@ def squeeze(points, phi: float, step: float = 1e-3, chunk: int = 64) -> float:
     pts = np.asarray(getattr(points, "vertices", points), float)
     pts = pts - pts.mean(axis=0)
     scale = float(np.ptp(pts, axis=0).max())
-    probe = 64 * ANGLE_TOL
+    probe = _PROBE
     w0 = float(_width(pts, phi)[0])
     wp, wm = _width(pts, [phi + probe, phi - probe])
-    tiny = REL_TOL * scale * 1e-3
+    tiny = _FALL_FRACTION * length_tol(scale)
     if wp < w0 - tiny and not (wm < w0 - tiny and wm < wp):
         direction = 1.0
     elif wm < w0 - tiny:
@@ -147,7 +161,8 @@ def execute_plan(points, plan: Plan, *, eps: float | None = None, rotation_error
         trace.append({"grasp": float(node.grasp), "phi": phi, "reading": reading})
         node = node.choose(reading)
         first = False
-    assert isinstance(node, Leaf)
+    if not isinstance(node, Leaf):
+        raise InvalidInputError(f"plan node is neither a grasp nor a leaf: {node!r}")
     return node.parts, trace
 
 

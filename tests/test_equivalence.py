@@ -51,14 +51,16 @@ def test_fig10_sigma_equivalent_at_0_0_but_not_d_or_gamma_equivalent(fig10):
     assert (0.0, 0.0) in [tuple(np.round(w, 12)) for w in sigma_equivalent(P1, P2, tol=1.01 * spread)]
     assert not d_equivalent(P1, P2)
     assert not gamma_equivalent(P1, P2)
-    # Exactly (tolerance of the policy) they are not sigma-equivalent: the
-    # family admits no exact pair (see zonogon_minimum_values).
+    # Exactly (tolerance of the policy) they are not sigma-equivalent: a grid
+    # search finds no exact pair with exactly these three edge orientations
+    # (see zonogon_minimum_values; not a proof, and kinks are not searched).
     assert not sigma_equivalent(P1, P2)
 
 
 def test_fig10_family_has_no_exact_solution():
-    # Over a grid of the family's two free parameters, the four stable
-    # diameters never coincide while all generators stay positive.
+    # Over a grid of the family's two free parameters (only centrally
+    # symmetric parts with exactly the three edge orientations), the four
+    # stable diameters never coincide while all generators stay positive.
     best = math.inf
     for rho in np.linspace(0.05, 3, 80):
         for psi in np.radians(np.linspace(90.5, 119.5, 80)):

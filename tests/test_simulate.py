@@ -45,13 +45,36 @@ def test_monte_carlo_of_a_verified_plan_always_succeeds():
     assert mc["rate"] == 1.0
 
 
+def test_monte_carlo_beyond_the_rotation_tolerance_finds_failures():
+    # The verifier's rotation tolerance is tight: beyond it the simulator
+    # (not Gamma) finds misidentifications, all of the house, whose resting
+    # orientation is nearest a step boundary of the planned rotation.
+    tri = Polygon(shapes.EQUILATERAL).scaled(1 / math.sqrt(3))
+    parts = [("triangle", tri), ("house", Polygon(shapes.HOUSE)), ("square", Polygon(shapes.UNIT_SQUARE).scaled(1.5))]
+    p = suboptimal(parts, 1e-2, angle="rotation").plan
+    tol = verify_plan(parts, p, tolerances=True).rotation_tolerance
+    rates = {}
+    for factor in (1.5, 3.0):
+        mc = monte_carlo(parts, p, trials=100, rotation_error=factor * tol, seed=3)
+        rates[factor] = mc["rate"]
+        assert mc["per_part"]["triangle"] == mc["per_part"]["square"] == 1.0
+        assert mc["per_part"]["house"] < 1.0
+    print("Monte Carlo success rate at 1.5x and 3x the rotation tolerance:", rates)
+    assert rates[3.0] <= rates[1.5] < 1.0
+
+
 def test_monte_carlo_finds_the_paper_plans_failure():
     eps = 1e-2
     parts = [("A", Polygon(shapes.UNIT_SQUARE)), ("B", Polygon(shapes.UNIT_SQUARE).scaled(1 + 1.5 * eps))]
     p = suboptimal(parts, eps, variant="paper").plan
     mc = monte_carlo(parts, p, trials=200, seed=1)
-    # Uniform noise: a reading beyond the midpoint (0.75 eps) happens 1/8 of the time.
-    assert 0.75 < mc["rate"] < 0.98
+    print("paper plan, two squares 1.5 eps apart:", mc["per_part"], "overall", mc["rate"])
+    # Uniform noise: a reading beyond the midpoint (0.75 eps) happens 1/8 of
+    # the time, so each square succeeds with probability 7/8; 200 runs each
+    # put the rate within 0.1 of it with overwhelming probability.
+    for rate in mc["per_part"].values():
+        assert abs(rate - 0.875) < 0.1
+    assert mc["rate"] < 1.0
 
 
 def test_execute_plan_is_deterministic_given_a_seed():
