@@ -232,10 +232,12 @@ def test_corollary1_only_if_fails_good_partitions_can_be_coarser():
     assert len(good) == 4 and len(gen) == 2 and gen < good
 
 
-def test_lemma8_count_good_partitions_grow_like_bell_numbers():
+@pytest.mark.parametrize("k", [8, 10])
+def test_lemma8_count_good_partitions_grow_like_bell_numbers(k):
     # k rectangles as above: 90 degrees lies in R(e) for every edge of the
-    # k-clique, so all Bell(k) - 1 partitions are good, more than n^3 for k >= 10.
-    k = 10
+    # k-clique, so all Bell(k) - 1 partitions are good. The family has n = 2k
+    # vertices: Bell(k) - 1 against n^3 = (2k)^3 is 4139 > 4096 at k = 8 and
+    # 115974 > 8000 at k = 10 (superpolynomial growth against the bound).
     parts = [(f"r{h}", rect(2.0 + h)) for h in range(k)]
     g = stable_diameter_graph(parts, 1e-6)
     C = next(c for c in g.maximal_cliques if len(c) == k)
@@ -265,3 +267,33 @@ def test_fig12_graph_of_stable_diameters():
 def test_group_by_threshold_is_single_linkage():
     lab = group_by_threshold([0.0, 3.0, 1.0, 10.0, 2.0], 1.0)
     assert list(lab) == [0, 0, 0, 1, 0]
+
+
+def test_good_partitions_restrict_to_subcliques_lemma8_second_statement():
+    # Lemma 8, second statement: a good partition of a clique, restricted to a
+    # subclique it still splits, is a good partition of the subclique.
+    # restricted(sub) returns exactly the rows splitting sub, and each row's
+    # angle x resolves every edge of sub between two of its blocks.
+    def unit_min(P):
+        return P.scaled(1.0 / float(diameter_function(P).minima_values.min()))
+
+    parts = [("rect2", rect(2.0)), ("rect3", rect(3.0)),
+             ("trapezoid", unit_min(Polygon([[0, 0], [4, 0], [3, 1.5], [1, 1.5]]))),
+             ("quad", unit_min(Polygon([[0, 0], [4, 0], [3.2, 2.2], [0.6, 1.6]])))]
+    g = stable_diameter_graph(parts, 1e-3)
+    C = sorted(max(g.maximal_cliques, key=len))
+    assert len(C) == 4
+    table = g.good_partitions(C)
+    checked = 0
+    for r in range(2, len(C) + 1):
+        for sub in itertools.combinations(C, r):
+            got = table.restricted(sub)
+            splitting = [row for row in table.rows if len({row["labels"][v] for v in sub}) >= 2]
+            assert [id(row) for row in got] == [id(row) for row in splitting]
+            for row in got:
+                lab = row["labels"]
+                for u, v in itertools.combinations(sub, 2):
+                    if lab[u] != lab[v]:
+                        assert row["x"] in g.resolving_set(u, v)
+                        checked += 1
+    assert checked > 0
