@@ -109,6 +109,11 @@ def _strictly_convex_ccw_local(loc: np.ndarray) -> bool:
     return bool(round(float(turn.sum()) / (2 * math.pi)) == 1)
 
 
+def _power_of_two_at_most(x: float) -> float:
+    """The largest power of two ``<= x`` (``x > 0``): dividing by it is exact."""
+    return math.ldexp(1.0, math.frexp(x)[1] - 1)
+
+
 def _start_at_lowest_left(idx: np.ndarray, pts: np.ndarray) -> np.ndarray:
     """Rotate a cyclic index list to begin at the smallest (x, then y) vertex."""
     h = pts[idx]
@@ -231,12 +236,12 @@ def _hull_indices(pts: np.ndarray) -> tuple[np.ndarray, bool]:
     scale = float(np.max(span))
     if scale <= 0:
         raise DegenerateGeometryError("all points coincide: a part needs three non-collinear points")
-    # Centred and divided by the largest absolute coordinate, so that every
+    # Centred and divided by a power of two near the largest absolute coordinate, so that every
     # product the hull forms (cross products of the filters below) is of
-    # numbers <= 2: no overflow at 1e160, no underflow at 1e-300. The turn
+    # numbers of size <= 4: no overflow at 1e160, no underflow at 1e-300. The turn
     # tests are on angles, unchanged by the scaling.
     local = pts - centre
-    local = local / float(np.max(np.abs(local)))
+    local = local / _power_of_two_at_most(float(np.max(np.abs(local))))
     tol = length_tol(float(np.max(np.ptp(local, axis=0))))
     tol_pts = length_tol(scale)
 
@@ -488,14 +493,15 @@ class Polygon:
         """Vertices centred and divided by their largest absolute coordinate, and that factor.
 
         Products of coordinates (area, centroid) are formed on these numbers
-        of size <= 1, so that parts at 1e160 or 1e-300 neither overflow nor
+        of size <= 4, so that parts at 1e160 or 1e-300 neither overflow nor
         underflow before the result is scaled back.
         """
-        v = self._vertices
-        c0 = v.min(axis=0) / 2 + v.max(axis=0) / 2
-        w = v - c0
-        s = float(np.max(np.abs(w)))
-        return w / s, s, c0
+        # A power of two, so the scaling is exact: for ordinary parts the
+        # results are bitwise those of the unscaled formulas (about the mean).
+        s = _power_of_two_at_most(float(np.max(np.abs(self._vertices))))
+        v = self._vertices / s
+        c0 = v.mean(axis=0)
+        return v - c0, s, c0 * s
 
     @cached_property
     def area(self) -> float:

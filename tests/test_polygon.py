@@ -1,5 +1,6 @@
 """Polygon construction: hull, orientation, degeneracy errors."""
 
+import itertools
 import math
 
 import numpy as np
@@ -248,9 +249,11 @@ def test_hull_and_diameter_function_agree_on_near_collinear_turns(rotation):
     from shapediam import diameter_function
     from shapediam.tolerance import ANGLE_TOL
 
-    for f in (0.5, 0.999, 1.0, 1.001, 1.01, 2.0, 10.0):
+    for f, top in itertools.product((0.5, 0.999, 1.0, 1.001, 1.01, 2.0, 10.0), ([[1.5, 1], [0.2, 1.3]],
+                                                                           [[1.2, 1], [0.1, 0.9]])):
+        # the second top is the review's case: a 1e-9 turn kept 5 vertices with Z = 4 and p = 1
         t = f * ANGLE_TOL
-        pts = np.array([[0, 0], [1, 0], [1 + math.cos(t), math.sin(t)], [1.5, 1], [0.2, 1.3]])
+        pts = np.array([[0, 0], [1, 0], [1 + math.cos(t), math.sin(t)], *top])
         c, s = math.cos(rotation), math.sin(rotation)
         P = Polygon(pts @ np.array([[c, s], [-s, c]]))
         d = diameter_function(P)

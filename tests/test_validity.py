@@ -493,7 +493,10 @@ def test_tiny_edge_absorbed_by_two_long_edges_at_a_small_angle():
     # The two long edges are 1e-4 rad apart (sin 1e-4: far above ANGLE_TOL, the
     # tolerance policy's "parallel"); the tiny jump's closure shift (~1e-8) fits
     # in them, so the function is realised and certified.
-    f = function_from_slope_jumps([0.0, 1e-4, PI / 2], [1.0, 1.0, 1e-12])
+    # 5e-9: above the length tolerance (a real transition, not merged away),
+    # below the hull's resolution for a half-edge (so it must be absorbed)
+    f = function_from_slope_jumps([0.0, 1e-4, PI / 2], [1.0, 1.0, 5e-9])
+    assert f.transitions_mod_pi()[0].shape == (3,)
     v = validate_diameter_function(f)
     assert v.valid and v.comparison.equal
     assert compare_functions(f, diameter_function(v.polygon)).equal
