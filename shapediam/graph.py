@@ -85,6 +85,13 @@ class IntervalSet:
         self._iv = tuple((a, b) for a, b in merged)
 
     @classmethod
+    def _from_disjoint(cls, intervals: tuple) -> "IntervalSet":
+        """From sorted, disjoint, non-touching ``(a, b)`` already in ``[0, pi]``."""
+        r = object.__new__(cls)
+        r._iv = intervals
+        return r
+
+    @classmethod
     def full(cls) -> "IntervalSet":
         return cls([(0.0, PI)])
 
@@ -336,6 +343,80 @@ class PartLibrary:
                 j += 1
         return IntervalSet(out)
 
+    def _flat_steps(self):
+        # All normalised step starts and targets, vertex by vertex (CSR layout).
+        if not hasattr(self, "_flat"):
+            lens = np.array([len(s) for s, _ in self._norm], int)
+            ptr = np.concatenate([[0], np.cumsum(lens)])
+            S = np.concatenate([s for s, _ in self._norm]) if self.n else np.zeros(0)
+            T = np.concatenate([t for _, t in self._norm]) if self.n else np.zeros(0, int)
+            self._flat = (lens, ptr, S, T)
+        return self._flat
+
+    def resolving_sets_of(self, pairs, threshold: float) -> list[IntervalSet]:
+        """:meth:`resolving_set` of many vertex pairs at once, same results.
+
+        Lemma 5's merge done for every pair together: the break points of
+        both normalised step functions of every pair are sorted in one pass
+        (by pair, then angle), the step each function is in is carried
+        forward with a running maximum, and the intervals where the two
+        diameters differ by more than ``threshold`` are kept. Still
+        O(|Gamma_u| + |Gamma_v|) work per pair (plus one sort), without a
+        Python loop per break point.
+
+        Parameters
+        ----------
+        pairs : (E, 2) int
+        threshold : float
+        """
+        pairs = np.asarray(pairs, int).reshape(-1, 2)
+        E = len(pairs)
+        if E == 0:
+            return []
+        lens, ptr, S, T = self._flat_steps()
+
+        def gather(vs):
+            ln = lens[vs]
+            which = np.repeat(np.arange(E), ln)
+            within = np.arange(int(ln.sum())) - np.repeat(np.cumsum(ln) - ln, ln)
+            return which, np.repeat(ptr[vs], ln) + within
+
+        eu, iu = gather(pairs[:, 0])
+        ev, iv = gather(pairs[:, 1])
+        # One virtual entry at angle 0 per pair opens its first interval
+        # (x in [0, first start) lies in each function's wrapping step).
+        edge = np.concatenate([np.arange(E), eu, ev])
+        ang = np.concatenate([np.zeros(E), S[iu], S[iv]])
+        src = np.concatenate([np.zeros(E, int), np.ones(len(eu), int), np.full(len(ev), 2)])
+        tgt = np.concatenate([np.zeros(E, int), T[iu], T[iv]])
+        order = np.lexsort((src > 0, ang, edge))
+        edge, ang, src, tgt = edge[order], ang[order], src[order], tgt[order]
+        k = np.arange(len(edge))
+        first = np.searchsorted(edge, np.arange(E))
+
+        def current(which, vs):
+            last = np.maximum.accumulate(np.where(src == which, k, -1))
+            wrap = T[ptr[vs + 1] - 1][edge]  # the last step, before any start is passed
+            return np.where(last >= first[edge], tgt[np.maximum(last, 0)], wrap)
+
+        cu = current(1, pairs[:, 0])
+        cv = current(2, pairs[:, 1])
+        hi = np.append(ang[1:], PI)
+        hi[np.append(edge[1:] != edge[:-1], True)] = PI
+        # As in resolving_set: hairs of at most ANGLE_TOL are rounding.
+        keep = np.flatnonzero((hi - ang > ANGLE_TOL) & (np.abs(self._diam[cu] - self._diam[cv]) > threshold))
+        if len(keep) == 0:
+            return [IntervalSet._from_disjoint(()) for _ in range(E)]
+        ek, lo, hi = edge[keep], ang[keep], hi[keep]
+        start = np.ones(len(keep), bool)
+        start[1:] = (ek[1:] != ek[:-1]) | (lo[1:] > hi[:-1])  # touching intervals are one
+        gs = np.flatnonzero(start)
+        ge = np.append(gs[1:], len(keep)) - 1
+        ek, lo, hi = ek[gs], lo[gs], hi[ge]
+        bounds = np.searchsorted(ek, np.arange(E + 1)).tolist()
+        ivs = list(zip(lo.tolist(), hi.tolist()))
+        return [IntervalSet._from_disjoint(tuple(ivs[bounds[e]:bounds[e + 1]])) for e in range(E)]
+
     def max_difference(self, u: int, v: int) -> tuple[float, IntervalSet]:
         """Largest ``|sigma_u^(phi_u) - sigma_v^(phi_v)|`` and where it is reached."""
         bps = self.atoms([u, v])
@@ -482,8 +563,16 @@ class StableDiameterGraph:
         return r
 
     def resolving_sets(self) -> dict[tuple[int, int], IntervalSet]:
-        """R(e) of every edge (the O(n^3) part of Theorem 6's construction)."""
-        return {(min(u, v), max(u, v)): self.resolving_set(u, v) for u, v in self.graph.edges}
+        """R(e) of every edge (the O(n^3) part of Theorem 6's construction).
+
+        Computed for all uncached edges at once by
+        :meth:`PartLibrary.resolving_sets_of` (the same merge, batched).
+        """
+        keys = sorted((min(u, v), max(u, v)) for u, v in self.graph.edges)
+        todo = [e for e in keys if e not in self._R]
+        for e, r in zip(todo, self.library.resolving_sets_of(todo, self.join_threshold)):
+            self._R[e] = r
+        return {e: self._R[e] for e in keys}
 
     def resolving_set_of(self, edges) -> IntervalSet:
         """``R(Z) = intersection of R(e)`` over a set of edges (3.5 of [1]_)."""

@@ -104,6 +104,20 @@ def test_resolving_set_matches_pointwise_sensor_functions(parts, eps):
                 assert (x in R) == bool(want)
 
 
+@given(libraries(), st.sampled_from([1e-3, 0.05, 0.3]))
+def test_batched_resolving_sets_equal_the_per_edge_merge(parts, eps):
+    # resolving_sets() (every edge at once) and resolving_set(u, v) (one
+    # merge loop per edge) are two implementations of Lemma 5: same intervals.
+    g = stable_diameter_graph(parts, eps)
+    lib = g.library
+    batched = g.resolving_sets()
+    pairs = list(batched) + [(u, v) for u in range(lib.n) for v in range(u + 1, lib.n)][:40]
+    for (u, v), r in zip(pairs, lib.resolving_sets_of(pairs, g.join_threshold)):
+        assert r.to_list() == lib.resolving_set(u, v, g.join_threshold).to_list()
+        if (u, v) in batched:
+            assert batched[(u, v)].to_list() == r.to_list()
+
+
 @given(libraries())
 def test_resolving_set_has_at_most_steps_u_plus_steps_v_intervals(parts):
     g = stable_diameter_graph(parts, 1e-3)
