@@ -80,37 +80,41 @@ def _same_breaks(a, b) -> bool:
     return all(np.any(orientations_close(x, b, _MERGE)) for x in a)
 
 
+def _witnesses(tA, tB, breaks_a, breaks_b, agree) -> list[tuple[float, float]]:
+    """Pairs of fixed points ``(ba, bb)`` where the break points seen from
+    them coincide and ``agree(ba, bb, th)`` holds at the merged midpoints."""
+    out = []
+    for ba in tA.fixed_points:
+        for bb in tB.fixed_points:
+            if not _same_breaks(breaks_a - ba, breaks_b - bb):
+                continue
+            if agree(ba, bb, _merged_mids(breaks_a - ba, breaks_b - bb)):
+                out.append((float(ba), float(bb)))
+    return out
+
+
 def d_equivalent(A, B) -> list[tuple[float, float]]:
     """Witnessing stable-orientation pairs of d-equivalence (3.2 of [1]_)."""
     dA, tA = _prep(A)
     dB, tB = _prep(B)
-    scale = max(dA.scale, dB.scale)
-    out = []
-    for ba in tA.fixed_points:
-        for bb in tB.fixed_points:
-            if not _same_breaks(dA.transitions - ba, dB.transitions - bb):
-                continue
-            th = _merged_mids(dA.transitions - ba, dB.transitions - bb)
-            tol = _equal_lengths(scale)
-            if (np.all(np.abs(dA(ba + th) - dB(bb + th)) <= tol)
-                    and np.all(np.abs(dA.derivative(ba + th) - dB.derivative(bb + th)) <= tol)):
-                out.append((float(ba), float(bb)))
-    return out
+    tol = _equal_lengths(max(dA.scale, dB.scale))
+
+    def agree(ba, bb, th):
+        return bool(np.all(np.abs(dA(ba + th) - dB(bb + th)) <= tol)
+                    and np.all(np.abs(dA.derivative(ba + th) - dB.derivative(bb + th)) <= tol))
+
+    return _witnesses(tA, tB, dA.transitions, dB.transitions, agree)
 
 
 def gamma_equivalent(A, B) -> list[tuple[float, float]]:
     """Witnessing pairs of Gamma-equivalence: same steps relative to the betas."""
     _, tA = _prep(A)
     _, tB = _prep(B)
-    out = []
-    for ba in tA.fixed_points:
-        for bb in tB.fixed_points:
-            if not _same_breaks(tA.boundaries - ba, tB.boundaries - bb):
-                continue
-            th = _merged_mids(tA.boundaries - ba, tB.boundaries - bb)
-            if np.all(orientations_close(tA(ba + th) - ba, tB(bb + th) - bb, _MERGE)):
-                out.append((float(ba), float(bb)))
-    return out
+
+    def agree(ba, bb, th):
+        return bool(np.all(orientations_close(tA(ba + th) - ba, tB(bb + th) - bb, _MERGE)))
+
+    return _witnesses(tA, tB, tA.boundaries, tB.boundaries, agree)
 
 
 def sigma_equivalent(A, B, tol: float | None = None) -> list[tuple[float, float]]:

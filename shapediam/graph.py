@@ -266,10 +266,7 @@ class PartLibrary:
         # Gamma_v^(phi_v)(x) = Gamma(phi_v + x): the step boundaries seen from
         # phi_v, sorted, and the vertex each step ends at. Step i of Gamma
         # covers [b_i, b_{i+1}); in x it covers [b_i - phi_v, ...) mod pi.
-        tf = self.transfer[v.part_index]
-        starts = np.remainder(tf.boundaries - v.phi, PI)
-        order = np.argsort(starts, kind="stable")
-        s = starts[order]
+        s, order = self.transfer[v.part_index].normalized_starts(v.phi)
         t = self.offsets[v.part_index] + order
         s.setflags(write=False)
         t.setflags(write=False)

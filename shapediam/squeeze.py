@@ -102,6 +102,17 @@ class TransferFunction:
         return [(float(s), float(e), float(z), float(dz))
                 for s, e, z, dz in zip(self._b, self.step_ends, self._z, self._dz)]
 
+    def normalized_starts(self, x: float) -> tuple[np.ndarray, np.ndarray]:
+        """Step starts of ``Gamma^(x)`` sorted in ``[0, pi)``, and the step order.
+
+        ``starts[k] = (boundaries[order[k]] - x) mod pi``; ``theta`` in
+        ``[0, starts[0])`` lies in step ``order[-1]`` (the one that wraps).
+        Shared by :meth:`normalized_steps` and the graph's Lemma 5 merge.
+        """
+        starts = np.remainder(self._b - x, PI)
+        order = np.argsort(starts, kind="stable")
+        return starts[order], order
+
     def normalized_steps(self, x: float) -> list[tuple[float, float, float, float]]:
         """Steps of ``Gamma^(x)(theta) = Gamma(theta + x)`` over ``theta`` in [0, pi).
 
@@ -109,9 +120,7 @@ class TransferFunction:
         sensor functions relative to two stable orientations (Lemma 5).
         Returned intervals start at 0 and end at pi.
         """
-        starts = np.remainder(self._b - x, PI)
-        order = np.argsort(starts, kind="stable")
-        s = starts[order]
+        s, order = self.normalized_starts(x)
         z, dz = self._z[order], self._dz[order]
         out = []
         # theta in [0, s[0]) belongs to the step before the first boundary.
