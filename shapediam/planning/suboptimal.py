@@ -72,6 +72,12 @@ class SuboptimalResult:
     q_prime: int = 0
 
 
+# With a single cut any label below it works (two cells, the midpoint of the
+# two labels is the cut); this relative offset only keeps the label clear of
+# the cut by far more than the length tolerance. Not a tolerance.
+_LONE_LABEL_OFFSET = 1e-3
+
+
 class _Builder:
     def __init__(self, graph: StableDiameterGraph, variant: str, angle: str, lookahead: int):
         self.g = graph
@@ -400,7 +406,7 @@ def _labels_for_cuts(cuts):
     if math.isfinite(lo):
         L0 = (lo + hi) / 2
     else:  # only one cut: any label below it, at a sensible distance
-        L0 = hi - max(abs(hi), 1.0) * 1e-3
+        L0 = hi - max(abs(hi), 1.0) * _LONE_LABEL_OFFSET
     labels = [L0]
     for c in cuts:
         labels.append(2 * c - labels[-1])
