@@ -196,3 +196,40 @@ def test_registry_and_bad_options():
         plan(fig12_parts(), 1e-3, angle="nope")
     with pytest.raises(InvalidInputError):
         get_planner("nope")
+
+
+def test_lookahead_searches_are_shared_and_bounded_on_a_confusable_library():
+    # Regression: with eps large against the spread of stable diameters,
+    # hundreds of consistent sets are stuck, and each used to repeat a
+    # depth-3 breadth-first look-ahead from scratch (32 coinciding parts at
+    # eps = 0.1 ran for many minutes). Failed searches are now remembered and
+    # each search is bounded; the plan is still verified correct.
+    from shapediam.planning.hypotheses import coinciding_parts
+
+    parts = coinciding_parts(8, seed=0)
+    res = suboptimal(parts, 0.2)
+    assert res.events["lookahead"] > 0 and res.events["stuck"] > 0
+    assert res.events.get("lookahead_cut", 0) > 0  # the bound was reached
+    rep = verify_plan(parts, res.plan)
+    assert rep.correct, rep.failures[:3]
+
+
+def test_failed_lookahead_cache_does_not_change_the_plan():
+    # Where no search reaches the bound, remembering failed searches must
+    # give the same plan as unbounded searching.
+    from shapediam.planning.hypotheses import coinciding_parts
+
+    parts = coinciding_parts(10, seed=0)
+    a = suboptimal(parts, 0.1)
+    b = suboptimal(parts, 0.1, lookahead_states=10**9)
+    assert a.events["lookahead"] > 0 and "lookahead_cut" not in a.events
+    assert a.plan.to_json() == b.plan.to_json()
+    assert verify_plan(parts, a.plan).correct
+
+
+@pytest.mark.parametrize("bad", [-1, 1.5, True, "3"])
+def test_bad_lookahead_options(bad):
+    with pytest.raises(InvalidInputError, match="lookahead"):
+        suboptimal([("a", rect(1.0)), ("b", rect(2.0))], 0.01, lookahead=bad)
+    with pytest.raises(InvalidInputError, match="lookahead_states"):
+        suboptimal([("a", rect(1.0)), ("b", rect(2.0))], 0.01, lookahead_states=bad)

@@ -47,7 +47,7 @@ import numpy as np
 from ..errors import InvalidInputError
 from ..graph import PartLibrary, StableDiameterGraph, _atom_interval, _atom_mids, distinct_values, group_by_threshold
 from ..plan import GraspNode, Leaf, Plan
-from ..tolerance import length_tol
+from ..tolerance import BOUNDARY_MARGIN, length_tol
 from . import angles
 
 __all__ = ["plan", "suboptimal", "SuboptimalResult", "run_online", "VARIANTS"]
@@ -79,12 +79,14 @@ _LONE_LABEL_OFFSET = 1e-3
 
 
 class _Builder:
-    def __init__(self, graph: StableDiameterGraph, variant: str, angle: str, lookahead: int):
+    def __init__(self, graph: StableDiameterGraph, variant: str, angle: str, lookahead: int,
+                 lookahead_states: int = 200):
         self.g = graph
         self.lib: PartLibrary = graph.library
         self.paper = variant == "paper"
         self.angle = angle
         self.lookahead = lookahead
+        self.lookahead_states = lookahead_states
         self.thr = graph.join_threshold
         self.lists = {v.id: ([], []) for v in graph.vertices}
         self.events = {"grasps": 0, "no_partition": 0, "fallback_atoms": 0, "cells": 0, "cuts": 0, "lookahead": 0, "stuck": 0}
@@ -92,6 +94,13 @@ class _Builder:
         self.min_separation = math.inf
         self.stuck_sets: list[tuple[str, ...]] = []
         self.memo: dict = {}
+        # Look-ahead bookkeeping shared by every set (package variant): the
+        # atoms of each visited state, and for each state the largest depth
+        # budget from which a search through it found no splitting grasp.
+        # Without them every stuck set repeats the same breadth-first search,
+        # and libraries with many eps-confusable parts spend minutes there.
+        self._state_atoms: dict = {}
+        self._dead: dict = {}
 
     # -- the recursion over sets of hypotheses ----------------------------------
     def resolve(self, T: dict[int, list[int]], path: frozenset = frozenset()):
@@ -307,32 +316,70 @@ class _Builder:
         self.events["lookahead"] += 1
         return first
 
+    def _state(self, S: frozenset):
+        """Atoms, their targets and which split, of one look-ahead state (cached)."""
+        st = self._state_atoms.get(S)
+        if st is None:
+            bps, mids, tab = self._atoms(sorted(S))
+            ok_all = self._splits_all(tab)[0]
+            # Usable atoms (clear of every boundary), one per distinct effect:
+            # a splitting one first if any, else the first of each distinct
+            # column of targets (atoms with equal columns lead to one state).
+            width = (np.append(bps[1:], bps[0] + PI) - bps) if len(bps) else np.array([PI])
+            usable = np.flatnonzero(width > 2 * BOUNDARY_MARGIN)
+            hit = usable[ok_all[usable]]
+            if len(hit):
+                uniq = hit[:1].tolist()
+            elif len(usable):
+                _, first = np.unique(np.sort(tab[:, usable], axis=0), axis=1, return_index=True)
+                uniq = usable[np.sort(first)].tolist()
+            else:
+                uniq = []
+            st = (bps, mids, tab, ok_all, uniq)
+            self._state_atoms[S] = st
+        return st
+
     def _lookahead(self, vs, path):
         start = frozenset(vs)
         seen = set(path) | {start}
+        depth_of = {start: 0}
         queue = deque([(start, None, 0)])
+        expanded = 0
+        complete = True
         while queue:
             S, first, depth = queue.popleft()
-            if depth >= self.lookahead:
+            budget = self.lookahead - depth
+            if budget > 0 and expanded >= self.lookahead_states:
+                # Bounded search: the breadth of depth-3 searches grows like
+                # (atoms per set)^3 and is repeated for every stuck set.
+                complete = False
+                break
+            expanded += 1
+            if budget <= 0 or self._dead.get(S, 0) >= budget:
                 continue
-            Sl = sorted(S)
-            bps, mids, tab = self._atoms(Sl)
-            ok_all, _ = self._splits_all(tab)
-            for k in range(len(mids)):
+            bps, mids, tab, ok_all, uniq = self._state(S)
+            for k in uniq:
                 a, b = _atom_interval(bps, k) if len(bps) else (0.0, PI)
                 cand = angles.Candidate(a, b, 0.0)
-                if not cand.usable:
-                    continue
-                nxt = frozenset(int(t) for t in tab[:, k])
+                nxt = frozenset(tab[:, k].tolist())
                 f = first if first is not None else (cand.x, cand.width / 2, "groups")
                 if ok_all[k]:
                     return f
                 if nxt in seen:
                     continue
                 seen.add(nxt)
+                depth_of[nxt] = depth + 1
                 queue.append((nxt, f, depth + 1))
+        # Nothing within reach splits: remember it for every state searched
+        # (each was expanded with its remaining budget, or already known dead).
+        if not complete:
+            self.events["lookahead_cut"] = self.events.get("lookahead_cut", 0) + 1
+            return None
+        for S, depth in depth_of.items():
+            budget = self.lookahead - depth
+            if budget > self._dead.get(S, 0):
+                self._dead[S] = budget
         return None
-
 
 def cell_children(values, eps: float, scale: float):
     """Branch diameters = the distinct values; children = hypotheses each cell admits.
@@ -423,7 +470,8 @@ def _distance_to(bps, x) -> float:
 
 
 def suboptimal(parts, eps: float, *, variant: str = "package", angle: str = "sensor",
-               first_grasp: float = 0.0, lookahead: int = 3) -> SuboptimalResult:
+               first_grasp: float = 0.0, lookahead: int = 3,
+               lookahead_states: int = 200) -> SuboptimalResult:
     """Run planner SUBOPTIMAL of [1]_, 3.5.1; see the module docstring.
 
     Parameters
@@ -439,6 +487,10 @@ def suboptimal(parts, eps: float, *, variant: str = "package", angle: str = "sen
     lookahead : int
         Package variant: how many non-splitting grasps to search through when
         no single grasp splits a set.
+    lookahead_states : int
+        Package variant: at most this many sets are expanded by one
+        look-ahead search (a set it cannot split within that bound ends in a
+        leaf naming its parts, as a set no search can split does).
 
     Returns
     -------
@@ -448,9 +500,12 @@ def suboptimal(parts, eps: float, *, variant: str = "package", angle: str = "sen
         raise InvalidInputError(f"variant must be one of {VARIANTS}, got {variant!r}")
     if angle not in angles.MODES:
         raise InvalidInputError(f"angle must be one of {angles.MODES}, got {angle!r}")
+    for name, val in (("lookahead", lookahead), ("lookahead_states", lookahead_states)):
+        if isinstance(val, bool) or not isinstance(val, (int, np.integer)) or val < 0:
+            raise InvalidInputError(f"{name} must be a non-negative integer, got {val!r}")
     factor = 1.0 if variant == "paper" else 2.0
     g = StableDiameterGraph(parts, eps, factor=factor)
-    b = _Builder(g, variant, angle, lookahead)
+    b = _Builder(g, variant, angle, int(lookahead), int(lookahead_states))
     lib = g.library
     q_prime = max(len(c) for c in g.components)
     if variant == "paper":
