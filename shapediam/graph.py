@@ -37,7 +37,7 @@ from .errors import InvalidInputError
 from .io import Part
 from .polygon import Polygon
 from .squeeze import TransferFunction, transfer_function
-from .tolerance import ANGLE_TOL, length_tol
+from .tolerance import ANGLE_TOL, BOUNDARY_MARGIN, length_tol
 
 __all__ = [
     "IntervalSet",
@@ -647,11 +647,22 @@ class GoodPartitionTable:
     it has at least two blocks. Columns are all n vertices; a vertex outside
     S has no label in that row.
 
+    Only atoms wider than ``2 * BOUNDARY_MARGIN`` generate rows: a grasp
+    must stay at least BOUNDARY_MARGIN from every step boundary (the
+    tolerance policy), so a partition generated only by a hair between two
+    nearly coincident boundaries is not realisable and is dropped (counted in
+    :attr:`n_dropped`). Each row's ``x`` is the middle of its widest
+    generator, hence at least BOUNDARY_MARGIN from every boundary of S.
+
     Attributes
     ----------
     rows : list of dict
         ``{"set": sorted ids, "labels": {vertex: block label}, "generators":
         [(a, b), ...] atoms generating it, "x": a grasp angle in the largest}``.
+    n_atoms : int
+        Atoms examined, all sets together.
+    n_dropped : int
+        Distinct partitions generated only by atoms too narrow to grasp in.
     """
 
     def __init__(self, graph: StableDiameterGraph, vs=None):
@@ -659,6 +670,7 @@ class GoodPartitionTable:
         sets = [frozenset(vs)] if vs is not None else [c for c in graph.maximal_cliques if len(c) > 1]
         self.rows = []
         self.n_atoms = 0
+        self.n_dropped = 0
         for S in sets:
             self.rows.extend(self._rows_of(sorted(S)))
 
@@ -670,17 +682,22 @@ class GoodPartitionTable:
         tab = lib.migrate_table(S, mids)
         diam = lib.diameters[tab]
         rows: dict[tuple, dict] = {}
+        narrow: set[tuple] = set()
         for k in range(len(mids)):
             lab = group_by_threshold(diam[:, k], self.graph.join_threshold)
             if lab.max() == 0:
                 continue
             key = _canonical(lab)
             iv = _atom_interval(bps, k) if len(bps) else (0.0, PI)
+            if iv[1] - iv[0] <= 2 * BOUNDARY_MARGIN:
+                narrow.add(key)
+                continue
             row = rows.get(key)
             if row is None:
                 rows[key] = {"set": list(S), "labels": dict(zip(S, key)), "generators": [iv]}
             else:
                 row["generators"].append(iv)
+        self.n_dropped += len(narrow - set(rows))
         out = []
         for row in rows.values():
             a, b = max(row["generators"], key=lambda ab: ab[1] - ab[0])

@@ -311,3 +311,36 @@ def test_good_partitions_restrict_to_subcliques_lemma8_second_statement():
                         assert row["x"] in g.resolving_set(u, v)
                         checked += 1
     assert checked > 0
+
+
+def test_good_partition_rows_keep_clear_of_step_boundaries():
+    # Two rectangles whose step boundaries differ by 1e-7 rad leave a hair
+    # of an atom between them; no grasp there keeps BOUNDARY_MARGIN from
+    # both, so it must not generate (or place the angle of) any row.
+    from shapediam.graph import _atom_interval, _atom_mids
+    from shapediam.tolerance import BOUNDARY_MARGIN
+
+    h = 2.0
+    h2 = math.tan(math.atan(h) + 1e-7)
+    parts = [("a", Polygon([[0, 0], [1, 0], [1, h], [0, h]])),
+             ("b", Polygon([[0, 0], [1.3, 0], [1.3, 1.3 * h2], [0, 1.3 * h2]]))]
+    g = stable_diameter_graph(parts, 1e-9)
+    S = list(range(g.n))
+    lib = g.library
+    bps = lib.atoms(S)
+    widths = [b - a for a, b in (_atom_interval(bps, k) for k in range(len(bps)))]
+    assert min(widths) < 2 * BOUNDARY_MARGIN  # the hair exists
+    t = g.good_partitions(S)
+    assert len(t) > 0
+    for row in t.rows:
+        assert all(b - a > 2 * BOUNDARY_MARGIN for a, b in row["generators"])
+        d = np.abs(np.remainder(bps - row["x"] + math.pi / 2, math.pi) - math.pi / 2)
+        assert d.min() >= BOUNDARY_MARGIN
+    # Rows + dropped = every distinct partition any atom generates.
+    tab = lib.migrate_table(S, _atom_mids(bps))
+    parts_all = set()
+    for k in range(tab.shape[1]):
+        lab = group_by_threshold(lib.diameters[tab[:, k]], g.join_threshold)
+        if lab.max() > 0:
+            parts_all.add(frozenset(frozenset(v for v, l in zip(S, lab) if l == c) for c in set(lab)))
+    assert len(t) + t.n_dropped == len(parts_all)
