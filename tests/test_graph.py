@@ -330,9 +330,12 @@ def test_good_partition_rows_keep_clear_of_step_boundaries():
     bps = lib.atoms(S)
     widths = [b - a for a, b in (_atom_interval(bps, k) for k in range(len(bps)))]
     assert min(widths) < 2 * BOUNDARY_MARGIN  # the hair exists
-    t = g.good_partitions(S)
-    assert len(t) > 0
+    loose = g.good_partitions(S)  # exact angles (Lemma 8): the hair counts
+    assert min(r["clearance"] for r in loose.rows) < BOUNDARY_MARGIN and loose.n_dropped == 0
+    t = g.good_partitions(S, margin=BOUNDARY_MARGIN)
+    assert len(t) > 0 and len(t) + t.n_dropped == len(loose) and t.n_dropped > 0
     for row in t.rows:
+        assert row["clearance"] >= BOUNDARY_MARGIN
         assert all(b - a > 2 * BOUNDARY_MARGIN for a, b in row["generators"])
         d = np.abs(np.remainder(bps - row["x"] + math.pi / 2, math.pi) - math.pi / 2)
         assert d.min() >= BOUNDARY_MARGIN
@@ -343,4 +346,6 @@ def test_good_partition_rows_keep_clear_of_step_boundaries():
         lab = group_by_threshold(lib.diameters[tab[:, k]], g.join_threshold)
         if lab.max() > 0:
             parts_all.add(frozenset(frozenset(v for v, l in zip(S, lab) if l == c) for c in set(lab)))
-    assert len(t) + t.n_dropped == len(parts_all)
+    assert len(t) + t.n_dropped == len(parts_all) == len(loose)
+    with pytest.raises(InvalidInputError, match="margin"):
+        g.good_partitions(S, margin=-1.0)
