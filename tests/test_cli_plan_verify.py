@@ -110,3 +110,31 @@ def test_verify_exits_1_when_leaf_orientations_are_wrong(parts_file, tmp_path):
     v = run("verify", parts_file, out, "--no-tolerances")
     rep = json.loads(v.stdout)
     assert v.returncode == 1 and rep["correct"] and rep["orientations_correct"] is False
+
+
+def test_plan_passes_planner_options_through(parts_file, tmp_path, capsys):
+    assert main(["plan", str(parts_file), "--eps", "1e-3", "--angle", "rotation"]) == 0
+    assert json.loads(capsys.readouterr().out)["angle"] == "rotation"
+    assert main(["plan", str(parts_file), "--eps", "1e-3", "--planner", "paper-optimal",
+                 "--leaf-rule", "pseudocode", "--factor", "2"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["leaf_rule"] == "pseudocode" and out["factor"] == 2.0
+    o = tmp_path / "opt.json"
+    assert main(["plan", str(parts_file), "--eps", "1e-3", "--planner", "optimal", "--leaf-rule", "spec",
+                 "-o", str(o)]) == 0
+    v = run("verify", parts_file, o)
+    assert v.returncode == 0 and json.loads(v.stdout)["correct"]
+
+
+@pytest.mark.parametrize("args", [
+    ["--angle", "sideways"],
+    ["--planner", "optimal", "--angle", "sensor"],
+    ["--planner", "suboptimal", "--leaf-rule", "spec"],
+    ["--planner", "optimal", "--leaf-rule", "bogus"],
+    ["--planner", "paper-optimal", "--leaf-rule", "spec"],
+    ["--planner", "optimal", "--factor", "2"],
+    ["--planner", "paper-optimal", "--factor", "-1"],
+])
+def test_plan_bad_planner_options_exit_2_with_one_line(parts_file, args):
+    r = run("plan", parts_file, "--eps", "1e-3", *args)
+    assert r.returncode == 2 and r.stderr.count("\n") == 1 and "Traceback" not in r.stderr, r.stderr
