@@ -156,15 +156,15 @@ def test_spec_leaf_rule_is_optimal_too_and_never_beaten_by_the_printed_dp(seed):
 
 def test_printed_plans_shorter_than_optimal_only_on_step_boundaries():
     # set 381 of the soundness sweep: the printed DP rotates by exactly 90 degrees,
-    # where R1's orientation meets a step boundary; the verifier accepts the
-    # two-grasp plan, but any rotation error of a hair sends R1 elsewhere
+    # where R1's orientation meets a step boundary; the verifier follows both
+    # steps there (either may be hit), so it rejects the two-grasp plan
     from shapediam.planning.opt_grasp import opt_grasp
 
     parts = coinciding_parts(4, seed=381)
     printed = opt_grasp(parts, 0.08, factor=2.0).plan
     rp = verify_plan(parts, printed)
-    # exact rotations accept it; a verifier allowing a hair of rotation error may not
     assert printed.length == 2 and rp.rotation_margin is not None and rp.rotation_margin < BOUNDARY_MARGIN
+    assert not rp.correct
     p = checked(parts, 0.08, leaf_rule="spec")
     assert p.length == 3 and verify_plan(parts, p).rotation_margin > BOUNDARY_MARGIN
     assert exhaustive_length(parts, 0.08, max_grasps=3, leaf_rule="spec") == 3

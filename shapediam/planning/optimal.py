@@ -29,6 +29,13 @@ returned plan's length counts that grasp. Every subtree is itself optimal for
 its state. Readings follow spec.md's model (within ``eps``, nearest-diameter
 branch), so diameters up to ``2 eps`` apart are treated as confusable.
 
+"Optimal" is among plans with rotation slack: grasp cells narrower than
+``2 * BOUNDARY_MARGIN`` are skipped and chosen angles stay ``BOUNDARY_MARGIN``
+clear of every step boundary (a plan relying on an exact boundary rotation can
+be shorter on paper, and fails under any rotation error; the verifier rejects
+it). :mod:`shapediam.planning.exhaustive` applies the same restriction, so it
+is an independent yardstick for the search, not for this choice.
+
 References
 ----------
 .. [1] A. S. Rao and K. Y. Goldberg, "Shape from Diameter: Recognizing
