@@ -38,7 +38,9 @@ records = run(sizes=sizes, seeds=seeds)
 for r in records:
     parts = coinciding_parts(r["k"], seed=7000 + 100 * r["k"] + r["seed"])
     r["random_mean"] = random_grasping(parts, EPS / 3, trials=60 if fast_mode() else 300, seed=r["seed"]).mean_grasps
-save_table(records, "rg_sec4_lengths")
+# Wall times vary from run to run; the saved table keeps only what the
+# planners decided, so regenerating it is byte-identical (timings: benchmarks).
+save_table([{k: v for k, v in r.items() if not k.startswith("t_")} for r in records], "rg_sec4_lengths")
 fits = {"suboptimal_mean": fit(records, "sub_mean"), "optimal_mean": fit(records, "opt_mean"),
         "suboptimal_worst": fit(records, "sub_len"), "random_mean": fit(records, "random_mean")}
 summary = {"libraries": len(records), "suboptimal_verified": sum(bool(r.get("sub_ok")) for r in records),
