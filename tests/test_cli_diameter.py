@@ -6,14 +6,8 @@ import sys
 
 import pytest
 
-from shapediam.cli import main
 from tests import shapes
-
-
-def run(args, capsys):
-    code = main(args)
-    out = capsys.readouterr()
-    return code, out.out, out.err
+from tests.cliutil import run
 
 
 @pytest.fixture

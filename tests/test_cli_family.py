@@ -5,15 +5,9 @@ import json
 import pytest
 
 from shapediam import Polygon, diameter_function
-from shapediam.cli import main
 from shapediam.family import distinct_polygons, is_family_member
 from tests import shapes
-
-
-def run(args, capsys):
-    code = main(args)
-    out = capsys.readouterr()
-    return code, out.out, out.err
+from tests.cliutil import run
 
 
 @pytest.fixture

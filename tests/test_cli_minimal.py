@@ -9,7 +9,7 @@ import pytest
 from shapediam import Polygon, diameter_function
 from shapediam.minimal import are_congruent, is_minimal_polygon, theorem4_pair
 from shapediam.segments import Arrangement, Segments, is_convex_arrangement
-from tests.test_cli_family import run  # the one CLI-runner helper of these tests
+from tests.cliutil import run
 
 
 @pytest.fixture

@@ -6,15 +6,9 @@ import numpy as np
 import pytest
 
 from shapediam import Polygon, diameter_function
-from shapediam.cli import main
 from shapediam.validity import compare_functions, downward_kink_counterexample, parse_function
 from tests import shapes
-
-
-def run(args, capsys):
-    code = main(args)
-    out = capsys.readouterr()
-    return code, out.out, out.err
+from tests.cliutil import run
 
 
 def write(tmp_path, obj, name="func.json"):

@@ -42,24 +42,22 @@ def positive_float(text: str) -> float:
     return x
 
 
-def nonneg_int(text: str) -> int:
+def _int_at_least(text: str, low: int) -> int:
     try:
         x = int(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
-    if x < 0:
-        raise argparse.ArgumentTypeError(f"must be >= 0, got {text}")
+    if x < low:
+        raise argparse.ArgumentTypeError(f"must be >= {low}, got {text}")
     return x
+
+
+def nonneg_int(text: str) -> int:
+    return _int_at_least(text, 0)
 
 
 def positive_int(text: str) -> int:
-    try:
-        x = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
-    if x < 1:
-        raise argparse.ArgumentTypeError(f"must be >= 1, got {text}")
-    return x
+    return _int_at_least(text, 1)
 
 
 def require_positive(name: str, value: float) -> float:
