@@ -18,7 +18,16 @@ O(n) after the hull. For random strictly convex polygons with n = 10^2 ...
 * the time to build the Polygon (the hull) from the vertices in order (O(n)
   check) and from the same points shuffled (qhull).
 
-``python -m paper_repro.bench_diameter [--quick]``.
+The peers a user would reach for, in the same process: a plain vectorised
+numpy rotating-calipers loop (:func:`calipers_numpy`, 20 lines: the minimum
+and maximum width only, no diameter function), shapely's
+``minimum_width`` (GEOS's minimum diameter; its ``oriented_envelope`` is the
+minimum-*area* rectangle, a different quantity) on the ordered polygon and
+on the shuffled points, and ``scipy.spatial.ConvexHull`` (qhull) on the
+shuffled points. Log-log plots: ``figures/bench_diameter.png`` (ordered
+vertices) and ``figures/bench_diameter_hull.png`` (unordered points).
+
+``python -m paper_repro.bench_diameter [--quick] [--sizes 100,1000,...] [--out DIR]``.
 """
 
 from __future__ import annotations
@@ -28,7 +37,7 @@ import sys
 
 import numpy as np
 
-from paper_repro.benchlib import best_time, loglog_slope, write_results
+from paper_repro.benchlib import bench_cli, best_time, loglog_slope, plot_loglog, write_results
 from shapediam import Polygon, diameter_function, width_bruteforce
 
 N_ANGLES = 2048
@@ -60,6 +69,34 @@ def exact_method(P: Polygon):
     return d, float(d.minima_values.min()), d.maxima
 
 
+def calipers_numpy(V: np.ndarray) -> tuple[float, float]:
+    """Minimum and maximum width of a convex polygon by vectorised rotating calipers.
+
+    ``V`` is ``(n, 2)``, counter-clockwise, no repeated or collinear vertex.
+    Edge ``i`` has direction angle ``a_i`` (increasing over one turn); the
+    vertex farthest from its line starts the first edge turned by at least
+    ``a_i + pi``, found for every edge at once by ``searchsorted``.
+    """
+    n = len(V)
+    E = np.roll(V, -1, axis=0) - V
+    a = np.unwrap(np.arctan2(E[:, 1], E[:, 0]))
+    a = a - a[0]
+    j = np.searchsorted(np.concatenate([a, a + 2 * math.pi]), a + math.pi) % n
+    D = V[j] - V
+    L = np.hypot(E[:, 0], E[:, 1])
+    w = (E[:, 0] * D[:, 1] - E[:, 1] * D[:, 0]) / L
+    D2 = V[j] - np.roll(V, -1, axis=0)
+    far = np.maximum(np.hypot(D[:, 0], D[:, 1]), np.hypot(D2[:, 0], D2[:, 1]))
+    return float(w.min()), float(far.max())
+
+
+def shapely_min_width(geom) -> float:
+    """What a shapely user writes: the length of GEOS's minimum-width segment."""
+    import shapely
+
+    return float(shapely.minimum_width(geom).length)
+
+
 def sampled_method(P: Polygon, angles: np.ndarray):
     w = width_bruteforce(P.vertices, angles)
     return w
@@ -70,8 +107,12 @@ def _cyc(a, b):
     return min(diff, math.pi - diff)
 
 
-def main(quick: bool = False) -> dict:
-    sizes = [10**2, 10**3, 10**4] if quick else [10**2, 10**3, 10**4, 10**5, 10**6]
+def main(quick: bool = False, sizes=None) -> dict:
+    import shapely
+    from scipy.spatial import ConvexHull
+
+    if sizes is None:
+        sizes = [10**2, 10**3, 10**4] if quick else [10**2, 10**3, 10**4, 10**5, 10**6]
     angles = np.arange(N_ANGLES) * (math.pi / N_ANGLES)
     rows = []
     for i, n in enumerate(sizes):
@@ -83,6 +124,13 @@ def main(quick: bool = False) -> dict:
         assert P.n == n and not P.hull_used and P2.n == n and np.array_equal(P2.vertices, P.vertices)
         t_exact, (d, dmin, _) = best_time(exact_method, P, repeat=max(rep, 3))
         t_samp, w = best_time(sampled_method, P, angles, repeat=1 if n >= 10**5 else 3)
+        # peers on the same points
+        t_pd, _ = best_time(lambda: diameter_function(Polygon(pts)), repeat=max(rep, 3))
+        t_np, (np_min, np_max) = best_time(calipers_numpy, P.vertices, repeat=max(rep, 3))
+        t_shp, shp_min = best_time(lambda: shapely_min_width(shapely.Polygon(pts)), repeat=rep)
+        t_shp_pts, shp_min_pts = best_time(lambda: shapely_min_width(shapely.MultiPoint(shuffled)), repeat=rep)
+        t_qhull, hull = best_time(ConvexHull, shuffled, repeat=rep)
+        assert len(hull.vertices) == n
         # Error of the sampled approach against the exact function.
         phi_star = float(d.minima[int(np.argmin(d.minima_values))])
         j = int(np.argmin(w))
@@ -107,6 +155,17 @@ def main(quick: bool = False) -> dict:
             "sampled local minima": int(len(samp_min_idx)),
             "exact minima within a step of a sampled min": int(seen),
             "samples_vs_exact_max_rel": check,
+            "t_polygon+diameter_function_s": t_pd,
+            "t_numpy_calipers_s": t_np,
+            "polygon+diameter_function/numpy": t_pd / t_np,
+            "numpy_min_width_rel_err": abs(np_min - dmin) / dmin,
+            "numpy_max_width_rel_err": abs(np_max - float(d.maxima_values.max())) / float(d.maxima_values.max()),
+            "t_shapely_min_width_s": t_shp,
+            "shapely_min_width_rel_err": abs(shp_min - dmin) / dmin,
+            "t_shapely_min_width_points_s": t_shp_pts,
+            "shapely_points_min_width_rel_err": abs(shp_min_pts - dmin) / dmin,
+            "t_scipy_convexhull_s": t_qhull,
+            "polygon_shuffled/qhull": t_poly_shuffled / t_qhull,
         })
         print(f"[bench_diameter] n={n}: exact {t_exact:.4g}s, sampled {t_samp:.4g}s, ratio {t_samp / t_exact:.1f}, "
               f"min-width err {rows[-1]['min_width_rel_err']:.2e}, argmin err {rows[-1]['argmin_err_rad']:.2e} rad, "
@@ -128,13 +187,34 @@ def main(quick: bool = False) -> dict:
         "max_min_width_rel_err": max(r["min_width_rel_err"] for r in rows),
         "max_argmin_err_rad": max(r["argmin_err_rad"] for r in rows),
         "max_samples_vs_exact_rel": max(r["samples_vs_exact_max_rel"] for r in rows),
+        "max_polygon+diameter_function_over_numpy": max(r["polygon+diameter_function/numpy"] for r in rows),
+        "max_polygon_shuffled_over_qhull": max(r["polygon_shuffled/qhull"] for r in rows),
+        "max_numpy_min_width_rel_err": max(r["numpy_min_width_rel_err"] for r in rows),
+        "max_shapely_min_width_rel_err": max(r["shapely_min_width_rel_err"] for r in rows),
     }
+    plot_loglog("bench_diameter", {
+        "shapediam Polygon + diameter_function": (ns, [r["t_polygon+diameter_function_s"] for r in rows]),
+        "shapediam diameter_function (Polygon built)": (ns, te),
+        "numpy rotating calipers (min/max width)": (ns, [r["t_numpy_calipers_s"] for r in rows]),
+        "shapely minimum_width (Polygon)": (ns, [r["t_shapely_min_width_s"] for r in rows]),
+        f"{N_ANGLES}-angle sampling": (ns, [r["t_sampled_s"] for r in rows]),
+    }, "vertices n (in order)", "Width of a convex polygon: exact function vs peers")
+    plot_loglog("bench_diameter_hull", {
+        "shapediam Polygon (shuffled points)": (ns, [r["t_polygon_shuffled_s"] for r in rows]),
+        "scipy.spatial.ConvexHull": (ns, [r["t_scipy_convexhull_s"] for r in rows]),
+        "shapely minimum_width (MultiPoint)": (ns, [r["t_shapely_min_width_points_s"] for r in rows]),
+        "shapediam Polygon (ordered)": (ns, [r["t_polygon_ordered_s"] for r in rows]),
+    }, "points n", "Convex hull of unordered points")
     notes = __doc__.split("``python -m")[0].strip() + (
+        "\n\nPeers: numpy calipers = `calipers_numpy` (min and max width only); shapely = "
+        "`shapely.minimum_width(geometry).length` on `shapely.Polygon(vertices)` and on "
+        "`shapely.MultiPoint(shuffled)`; "
+        "qhull = `scipy.spatial.ConvexHull(shuffled)`. *_rel_err against the exact minimum / maximum width."
         "\n\nTimes are best-of-k wall seconds on a shared 2-core machine; compare the in-process ratio. "
         "`t_exact_s` excludes building the Polygon (the hull), which is timed separately. "
         "`samples_vs_exact_max_rel` checks that both methods compute the same function at the sampled angles.")
     write_results("bench_diameter", rows, summary, notes)
-    summary["appendix_a"] = appendix_a_accuracy(quick)
+    summary["appendix_a"] = appendix_a_accuracy(quick if sizes is None else max(sizes) < 10**5)
     return summary
 
 
@@ -185,4 +265,4 @@ def appendix_a_accuracy(quick: bool = False) -> dict:
 
 
 if __name__ == "__main__":
-    print(main(quick="--quick" in sys.argv[1:]))
+    sys.exit(bench_cli("bench_diameter", main, sizes_help="vertex counts, e.g. 100,1000,1e4"))

@@ -20,20 +20,23 @@ Measured in one process:
   paper's bound: the largest clique a first reading can hash onto) and the
   information bound ``1 + ceil(log_b h)`` (h parts in a component, b the
   most threshold-separated groups one grasp makes of it), and whether
-  each plan verifies under spec.md's reading model.
+  each plan verifies under the package's reading model (readings within
+  eps, nearest branch).
 
-Run: ``.venv/bin/python -m paper_repro.bench_graph [--quick]``.
+Plot: ``figures/bench_graph.png`` (times against n, log-log, slopes in the legend).
+
+Run: ``.venv/bin/python -m paper_repro.bench_graph [--quick] [--sizes 10,30,100] [--out DIR]``
+(``--sizes``: part counts; the dense regime keeps those up to 100).
 """
 
 from __future__ import annotations
 
 import math
-import sys
 import time
 
 import numpy as np
 
-from paper_repro.benchlib import best_time, loglog_slope, write_results
+from paper_repro.benchlib import bench_cli, best_time, loglog_slope, plot_loglog, write_results
 from shapediam import Polygon, diameter_function
 from shapediam.graph import PartLibrary, StableDiameterGraph
 from shapediam.planning.suboptimal import suboptimal
@@ -104,9 +107,12 @@ def info_bound(g: StableDiameterGraph) -> int:
     return best
 
 
-def main(quick: bool = False) -> dict:
-    sizes = {"sparse": [10, 30, 100] if quick else [10, 30, 100, 300, 1000],
-             "dense": [10, 30] if quick else [10, 30, 100]}
+def main(quick: bool = False, sizes=None) -> dict:
+    if sizes is None:
+        sizes = {"sparse": [10, 30, 100] if quick else [10, 30, 100, 300, 1000],
+                 "dense": [10, 30] if quick else [10, 30, 100]}
+    else:
+        sizes = {"sparse": sorted(sizes), "dense": sorted(k for k in sizes if k <= 100)}
     eps_of = {"sparse": 1e-3, "dense": 1e-2}
     rows = []
     for regime, ks in sizes.items():
@@ -148,12 +154,22 @@ def main(quick: bool = False) -> dict:
         summary[f"{regime}_package_all_verified"] = all(r["package_verified"] for r in rr)
         summary[f"{regime}_paper_verified"] = f"{sum(r['paper_verified'] for r in rr)}/{len(rr)}"
         summary[f"{regime}_paper_within_qprime"] = all(r["paper_max"] <= max(r["paper_qprime"], 1) for r in rr)
+    series = {}
+    for regime in sizes:
+        rr = [r for r in rows if r["regime"] == regime]
+        ns = [r["n"] for r in rr]
+        series[f"graph + every R(e), {regime}"] = (ns, [r["graph_s"] for r in rr])
+        series[f"all pairs + 512-angle R(e), {regime}"] = (ns, [r["baseline_s"] for r in rr])
+        series[f"printed SUBOPTIMAL, {regime}"] = (ns, [r["paper_s"] for r in rr])
+        series[f"package SUBOPTIMAL, {regime}"] = (ns, [r["package_s"] for r in rr])
+    plot_loglog("bench_graph", series, "stable orientations n", "Graph of stable diameters and SUBOPTIMAL")
     notes = (
         "Graph construction = vertices + sorted-sweep edges + every R(e) (Lemma 5 merge); baseline = all-pairs "
         "edges + R(e) sampled at 512 angles. Theorem 6 claims O(N + n^3); the paper's SUBOPTIMAL claims "
         "O(n^2 log n). Plan columns: max/mean grasps from the exact verifier, q' (largest clique/component at "
         "the variant's threshold: eps for the paper, 2 eps for the package) and the information bound "
-        "1 + ceil(log_b h) (h parts in a component, b the most groups one grasp makes of it). `*_verified`: correct under spec.md's reading model "
+        "1 + ceil(log_b h) (h parts in a component, b the most groups one grasp makes of it). `*_verified`: correct under the "
+        "package's reading model "
         "(readings within eps, nearest branch)."
     )
     write_results("bench_graph", rows, summary, notes)
@@ -162,5 +178,6 @@ def main(quick: bool = False) -> dict:
 
 if __name__ == "__main__":
     t0 = time.perf_counter()
-    main(quick="--quick" in sys.argv)
+    bench_cli("bench_graph", lambda quick, sizes: main(quick, sizes)["summary"],
+              sizes_help="part counts, e.g. 10,30,100")
     print(f"total {time.perf_counter() - t0:.1f} s")

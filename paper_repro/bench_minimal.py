@@ -10,7 +10,18 @@ growth at the previous size, or needing more memory than the machine has) is
 not started. Every answer is checked against the known one and every yes
 certificate is mapped back to an equal-set partition.
 
-``python -m paper_repro.bench_minimal [--quick]``
+The peers a user would write for EQUALSET_PARTITION itself (``n`` numbers,
+is there a half of ``n/2`` of them summing to half the total?), run on the
+same numbers in the same process: a bitset dynamic programme
+(:func:`bitset_dp`: one Python big integer of reachable sums per
+cardinality, ``O(n^2 sum / 64)`` word operations, run while its bitsets fit
+in ``DP_MAX_BYTES``) and a plain Horowitz-Sahni meet in the middle
+(:func:`horowitz_sahni`: sorted subset sums of each half per cardinality,
+matched by ``searchsorted``). Besides the hard instances (numbers near
+``2^n``) a second family has small integers (distinct, uniform in ``[1, 4n]``), where
+the DP is the method to beat. Plot: ``figures/bench_minimal.png``.
+
+``python -m paper_repro.bench_minimal [--quick] [--sizes 10,20,...] [--out DIR]``
 """
 
 from __future__ import annotations
@@ -19,14 +30,97 @@ import math
 import sys
 import time
 
-from paper_repro.benchlib import best_time, loglog_slope, write_results
+import numpy as np
+
+from paper_repro.benchlib import bench_cli, best_time, loglog_slope, plot_loglog, write_results
 from shapediam.minimal import SolverTimeout, closing_signs
 from shapediam.reductions import (equalset_certificate_from_mpfs, equalset_to_mpfs, hard_equalset_instance,
                                   is_equi_partition)
 from shapediam.segments import arrange
 
 METHODS = ("brute", "mitm", "milp")
+PEERS = ("bitset_dp", "horowitz_sahni")
 CAP = 60.0
+DP_MAX_BYTES = 2**30  # all the cardinality bitsets together
+HS_MAX_SUMS = 2**24  # subset sums per half (int64 arrays, 128 MiB each)
+
+
+def bitset_dp(a) -> bool:
+    """EQUALSET_PARTITION by a bitset DP: is there a half of ``len(a) / 2`` numbers with half the sum?
+
+    ``reach[c]`` has bit ``s`` set when some ``c`` of the numbers seen so far
+    sum to ``s``; each number shifts every cardinality's bitset once.
+    """
+    a = [int(x) for x in a]
+    n, total = len(a), sum(a)
+    # no parity shortcut: the benchmark times the search itself
+    h, target = n // 2, total // 2
+    mask = (1 << (target + 1)) - 1  # sums above the target never come back down
+    reach = [1] + [0] * h
+    for x in a:
+        for c in range(h, 0, -1):
+            if reach[c - 1]:
+                reach[c] |= (reach[c - 1] << x) & mask
+    return n % 2 == 0 and total % 2 == 0 and bool((reach[h] >> target) & 1)
+
+
+def _half_sums(xs):
+    """Subset sums of ``xs`` and their cardinalities (``2^len(xs)`` each, int64)."""
+    sums, cards = np.zeros(1, np.int64), np.zeros(1, np.int64)
+    for x in xs:
+        sums = np.concatenate([sums, sums + int(x)])
+        cards = np.concatenate([cards, cards + 1])
+    return sums, cards
+
+
+def horowitz_sahni(a) -> bool:
+    """EQUALSET_PARTITION by Horowitz and Sahni's meet in the middle (1974).
+
+    Subset sums of each half, grouped by cardinality and sorted; a half of
+    ``c`` numbers from the left needs ``n/2 - c`` from the right summing to
+    the rest, looked up by binary search.
+    """
+    a = [int(x) for x in a]
+    n, total = len(a), sum(a)
+    h, target = n // 2, total // 2
+    found = False
+    sl, cl = _half_sums(a[: n // 2])
+    sr, cr = _half_sums(a[n // 2:])
+    for c in range(0, h + 1):
+        left, right = sl[cl == c], np.sort(sr[cr == h - c])
+        if len(left) == 0 or len(right) == 0:
+            continue
+        need = target - left
+        k = np.searchsorted(right, need)
+        if np.any(right[np.minimum(k, len(right) - 1)] == need):
+            found = True
+            break
+    return found and n % 2 == 0 and total % 2 == 0
+
+
+def peer_fits(method: str, a) -> str | None:
+    """Why ``method`` is not run on ``a`` (memory, int64 range), or None."""
+    n, total = len(a), sum(int(x) for x in a)
+    if method == "bitset_dp" and (n // 2 + 1) * (total // 2 + 1) / 8 > DP_MAX_BYTES:
+        return f"not run (bitsets need {(n // 2 + 1) * (total // 2 + 1) / 8 / 2**30:.3g} GiB)"
+    if method == "horowitz_sahni":
+        if 2 ** (n - n // 2) > HS_MAX_SUMS:
+            return f"not run (2^{n - n // 2} sums per half)"
+        if total >= 2**62:
+            return "not run (sums beyond int64)"
+    return None
+
+
+def small_instance(n: int, seed: int):
+    """``n`` distinct numbers drawn uniformly from ``[1, 4n]`` with an even total.
+
+    Lemma 4 needs distinct numbers; the answer is whatever the DP says.
+    """
+    rng = np.random.default_rng(seed)
+    while True:  # an even total, or the answer is no by parity alone
+        a = [int(x) + 1 for x in rng.choice(4 * n, n, replace=False)]
+        if sum(a) % 2 == 0:
+            return a
 
 
 def _run(seg, method, cap):
@@ -41,8 +135,68 @@ def _run(seg, method, cap):
     return dt, res
 
 
-def main(quick: bool = False) -> dict:
-    sizes = [10, 20] if quick else [10, 20, 30, 40, 60]
+def _peer_rows(family, n, kind, a, truth, cap, rows, failed):
+    """Time the two peers on ``a``; ``truth`` is the known answer (None: the DP's)."""
+    for method in PEERS:
+        key = (family, method, kind)
+        row = {"family": family, "n": n, "instance": kind, "method": method, "seconds": None, "status": "",
+               "correct": None, "ratio_brute_over_method": None, "certified": None, "rejected_candidates": None}
+        why = peer_fits(method, a) or (f"not run (failed at n = {failed[key]})" if key in failed else None)
+        if why:
+            row["status"] = why
+            rows.append(row)
+            continue
+        fn = bitset_dp if method == "bitset_dp" else horowitz_sahni
+        t0 = time.perf_counter()
+        ans = fn(a)
+        dt = time.perf_counter() - t0
+        if dt < 1.0:
+            dt, ans = best_time(fn, a, repeat=3)
+        if truth is None:
+            truth = ans
+        row.update(seconds=dt, status="decided", correct=bool(ans == truth), certified=True)
+        if dt > cap:
+            failed[key] = n
+        rows.append(row)
+        print(f"[bench_minimal] {family} n={n} {kind} {method}: {dt:.4g} s, correct={row['correct']}", flush=True)
+    return truth
+
+
+def small_integers(sizes, cap, rows) -> None:
+    """The second family: small integers, where a DP over the sums is cheap."""
+    failed: dict = {}
+    for n in sizes:
+        a = small_instance(n, seed=3000 + n)
+        truth = _peer_rows("small", n, "(answer: the DP's)", a, None, cap, rows, failed)
+        kind = "yes" if truth else "no"
+        for r in rows[-len(PEERS):]:
+            r["instance"] = kind
+        seg = equalset_to_mpfs(a)
+        row = {"family": "small", "n": n, "instance": kind, "method": "mitm", "seconds": None, "status": "",
+               "correct": None, "ratio_brute_over_method": None, "certified": None, "rejected_candidates": None}
+        if ("mitm",) in failed:
+            row["status"] = f"not run (failed at n = {failed[('mitm',)]})"
+            rows.append(row)
+            continue
+        try:
+            dt, res = _run(seg, "mitm", cap)
+        except SolverTimeout as exc:
+            row["status"] = f"undecided: {exc}"
+            failed[("mitm",)] = n
+            rows.append(row)
+            continue
+        ok = res.exists == truth
+        if res.exists:
+            ok = ok and is_equi_partition(a, equalset_certificate_from_mpfs(a, arrange(seg, res.solutions[0])))
+        row.update(seconds=dt, status="decided", correct=bool(ok), certified=res.certified,
+                   rejected_candidates=res.rejected)
+        rows.append(row)
+        print(f"[bench_minimal] small n={n} {kind} mitm (package): {dt:.4g} s, correct={ok}", flush=True)
+
+
+def main(quick: bool = False, sizes=None) -> dict:
+    if sizes is None:
+        sizes = [10, 20] if quick else [10, 20, 30, 40, 60]
     cap = 5.0 if quick else CAP
     # warm up: the first MILP call pays cvxpy's import and HiGHS's start-up
     closing_signs(equalset_to_mpfs(hard_equalset_instance(6, True, seed=0)[0]), "milp")
@@ -56,7 +210,8 @@ def main(quick: bool = False) -> dict:
             brute_time = None
             for method in METHODS:
                 key = (method, kind)
-                row = {"n": n, "instance": kind, "method": method, "seconds": None, "status": "", "correct": None,
+                row = {"family": "near 2^n", "n": n, "instance": kind, "method": method, "seconds": None,
+                       "status": "", "correct": None,
                        "ratio_brute_over_method": None, "certified": None, "rejected_candidates": None}
                 if key in failed:
                     row["status"] = f"not run (failed at n = {failed[key]})"
@@ -92,19 +247,23 @@ def main(quick: bool = False) -> dict:
                 last[key] = (n, max(dt, 1e-6))
                 rows.append(row)
                 print(f"[bench_minimal] n={n} {kind} {method}: {dt:.4g} s, correct={ok}", flush=True)
+            _peer_rows("near 2^n", n, kind, a, kind == "yes", cap, rows, failed)
+    hard = [r for r in rows if r["family"] == "near 2^n"]
+    small_integers([10, 20, 30] if quick else [10, 20, 30, 40, 44], cap, rows)
     summary = {"cap_seconds": cap, "sizes": sizes}
-    for method in METHODS:
-        decided = [r["n"] for r in rows if r["method"] == method and r["status"] == "decided" and r["correct"]]
+    small = [r for r in rows if r["family"] == "small"]
+    for method in METHODS + PEERS:
+        decided = [r["n"] for r in hard if r["method"] == method and r["status"] == "decided" and r["correct"]]
         both = [n for n in set(decided) if decided.count(n) == 2]
         summary[f"largest_n_decided_{method}"] = max(both) if both else None
-        pts = [(r["n"], r["seconds"]) for r in rows if r["method"] == method and r["status"] == "decided"
+        pts = [(r["n"], r["seconds"]) for r in hard if r["method"] == method and r["status"] == "decided"
                and r["instance"] == "no" and r["seconds"] and r["seconds"] > 1e-4]
         if len(pts) >= 2:
             ns, ts = zip(*pts)
             summary[f"loglog_slope_{method}_no"] = loglog_slope(ns, ts)
             summary[f"growth_per_segment_{method}_no"] = math.exp(
                 (math.log(ts[-1]) - math.log(ts[0])) / (ns[-1] - ns[0]))
-    at40 = [r for r in rows if r["n"] == 40 and r["status"] == "decided" and r["correct"]]
+    at40 = [r for r in hard if r["n"] == 40 and r["status"] == "decided" and r["correct"] and r["method"] in METHODS]
     if at40:
         best = {}
         for r in at40:
@@ -115,15 +274,46 @@ def main(quick: bool = False) -> dict:
         summary["n40_best_seconds_worst_of_yes_no"] = best[m]
         summary["n40_target_under_1s_met"] = best[m] < 1.0
     summary["all_answers_correct"] = all(r["correct"] for r in rows if r["status"] == "decided")
+
+    def t(family, method, n):
+        ts = [r["seconds"] for r in rows if r["family"] == family and r["method"] == method and r["n"] == n
+              and r["status"] == "decided"]
+        return max(ts) if len(ts) == sum(1 for r in rows if r["family"] == family and r["method"] == method
+                                          and r["n"] == n) and ts else None
+
+    for family, label in (("near 2^n", "hard"), ("small", "small")):
+        ns = sorted({r["n"] for r in rows if r["family"] == family})
+        ratios = {}
+        for n in ns:
+            for peer in PEERS:
+                tp, tm = t(family, peer, n), t(family, "mitm", n)
+                if tp and tm:
+                    ratios[f"{label}_mitm_over_{peer}_n{n}"] = tm / tp
+        summary.update(ratios)
+    series = {}
+    for family, label in (("near 2^n", "numbers near 2^n"), ("small", "small integers")):
+        for method in ("brute", "mitm", "milp") + PEERS:
+            ns = sorted({r["n"] for r in rows if r["family"] == family and r["method"] == method})
+            pts = [(n, t(family, method, n)) for n in ns]
+            pts = [(n, v) for n, v in pts if v]
+            if pts:
+                name = {"mitm": "shapediam mitm", "brute": "shapediam brute", "milp": "shapediam MILP",
+                        "bitset_dp": "bitset DP", "horowitz_sahni": "Horowitz-Sahni"}[method]
+                series[f"{name}, {label}"] = tuple(zip(*pts))
+    plot_loglog("bench_minimal", series, "numbers n", "EQUALSET_PARTITION: worst of yes/no")
     notes = """Minimal-polygon search (MPFS) on Lemma 4 reductions of EQUALSET_PARTITION with numbers near 2^n.
 Each method decides each instance once (runs under 1 s: best of 3). `ratio_brute_over_method` is brute force's
 time over the method's on the same instance. A method is not started when its previous size's time, grown at
 x2 per segment, predicts more than 3x the cap (brute force only), or when meet in the middle would need more
 than 2^24 sums per half (memory); the MILP is run under the cap until it first fails. MILP "no" answers are the solver's (not certified);
-yes answers are all checked exactly and mapped back to an equal-set partition."""
+yes answers are all checked exactly and mapped back to an equal-set partition.
+Peers on the same numbers: `bitset_dp` (bitset DP over sums, one big integer per cardinality; not run when
+its bitsets need more than 1 GiB) and `horowitz_sahni` (plain meet in the middle, sorted half sums per
+cardinality and binary search; not run beyond 2^24 sums per half). Family `small`: n distinct numbers uniform in
+[1, 4n]; the DP's answer is the reference, which the other two must match."""
     write_results("bench_minimal", rows, summary, notes)
     return summary
 
 
 if __name__ == "__main__":
-    print(main(quick="--quick" in sys.argv[1:]))
+    sys.exit(bench_cli("bench_minimal", main, sizes_help="instance sizes n (even), e.g. 10,20,30"))

@@ -13,9 +13,13 @@ stable diameters at threshold 2 eps), in one process:
   and the hardest pair's separation depth), and the mean grasps of random
   grasping with a Bayesian estimator (Gaussian noise, sigma = eps / 3);
 * the largest q each method solves within the cap, and the log2-time slope
-  against q (2^q growth has slope 1).
+  against q (2^q growth has slope 1);
+* the other printed planner, SUBOPTIMAL as printed (3.5.1, ``variant="paper"``):
+  its time, plan length and whether the verifier accepts its plan.
 
-Run: ``.venv/bin/python -m paper_repro.bench_optimal [--quick]``.
+Plot: ``figures/bench_optimal.png`` (time against q, log-log, slopes in the legend).
+
+Run: ``.venv/bin/python -m paper_repro.bench_optimal [--quick] [--sizes 4,8,16,...] [--out DIR]``.
 """
 
 from __future__ import annotations
@@ -26,7 +30,7 @@ import time
 
 import numpy as np
 
-from paper_repro.benchlib import best_time, write_results
+from paper_repro.benchlib import bench_cli, best_time, plot_loglog, write_results
 from shapediam.bayes import random_grasping
 from shapediam.graph import StableDiameterGraph
 from shapediam.planning.exhaustive import exhaustive_length
@@ -34,6 +38,7 @@ from shapediam.planning.hypotheses import HypothesisSpace, coinciding_parts
 from shapediam.planning.opt_grasp import opt_grasp
 from shapediam.planning.optimal import PlanningTimeout
 from shapediam.planning.optimal import plan as optimal_plan
+from shapediam.planning.suboptimal import suboptimal
 from shapediam.verify import verify_plan
 
 EPS = 0.02
@@ -66,9 +71,11 @@ def timed(fn, cap):
     return out, time.perf_counter() - t0
 
 
-def main(quick: bool = False):
+def main(quick: bool = False, sizes=None):
     cap = 5.0 if quick else 60.0
     qs = list(range(4, 11)) if quick else list(range(4, 21)) + [24, 28, 32, 40, 48, 56, 64]
+    if sizes is not None:
+        qs = sorted(sizes)
     rows = []
     dp_alive = exh_alive = opt_alive = True
     for q in qs:
@@ -114,6 +121,11 @@ def main(quick: bool = False):
                 row["t_exhaustive"] = t_ex
                 row["len_exhaustive"] = L
                 row["ratio_exh/opt"] = t_ex / row["t_optimal"]
+        # the other printed planner (fast: no cap needed)
+        t_sub, sr = best_time(lambda: suboptimal(parts, EPS, variant="paper"), repeat=1 if q > 12 else 3)
+        row["t_printed_suboptimal"] = t_sub
+        row["len_printed_suboptimal"] = sr.plan.length
+        row["printed_suboptimal_verified"] = verify_plan(parts, sr.plan).correct
         # bounds and the random-grasping baseline
         B = max(2, sp.max_branches)
         row["info_bound"] = math.ceil(math.log(len(parts)) / math.log(B) - 1e-12) if len(parts) > 1 else 0
@@ -150,7 +162,19 @@ def main(quick: bool = False):
         "all_optimal_plans_verified": all(r.get("optimal_verified", True) for r in rows),
         "printed_dp_plans_rejected": sum(1 for r in rows if r.get("printed_dp_verified") is False),
         "printed_dp_plans_run": sum(1 for r in rows if "printed_dp_verified" in r),
+        "printed_suboptimal_plans_rejected": sum(1 for r in rows if r.get("printed_suboptimal_verified") is False),
+        "printed_suboptimal_plans_run": sum(1 for r in rows if "printed_suboptimal_verified" in r),
     }
+
+    def series(key):
+        pts = [(r["q"], r[key]) for r in rows if isinstance(r.get(key), float)]
+        return tuple(zip(*pts)) if pts else ((), ())
+
+    plot_loglog("bench_optimal", {"optimal planner": series("t_optimal"),
+                                  "printed OPT_GRASP (3.5.2)": series("t_printed_dp"),
+                                  "exhaustive search": series("t_exhaustive"),
+                                  "printed SUBOPTIMAL (3.5.1)": series("t_printed_suboptimal")},
+                "largest clique q", f"Planners on q-cliques, eps = {EPS} (cap {cap:g} s)")
     t20 = summary["t_optimal_q20"]
     r16 = summary["ratio_dp/opt_q16"]
     summary["target_q20_under_10s"] = None if t20 is None else bool(t20 < 10)
@@ -159,10 +183,11 @@ def main(quick: bool = False):
              f"threshold 2 eps. Times in seconds (wall, one process, cap {cap:g} s; '>cap' = not finished). "
              "len_* are plan lengths (grasps, first included); *_verified = accepted by shapediam.verify. "
              "info_bound = ceil(log_b k), pair_bound = 1 + the hardest pair's separation depth (lower bounds). "
-             "random_* = random grasping with a Bayesian estimator, Gaussian noise sigma = eps/3, stop at 99% posterior.")
+             "random_* = random grasping with a Bayesian estimator, Gaussian noise sigma = eps/3, stop at 99% posterior. "
+             "*_printed_suboptimal = SUBOPTIMAL as printed (variant paper), its plan checked by the same verifier.")
     write_results("bench_optimal", rows, summary, notes)
     return summary
 
 
 if __name__ == "__main__":
-    print(main(quick="--quick" in sys.argv))
+    sys.exit(bench_cli("bench_optimal", main, sizes_help="clique sizes q, e.g. 4,8,16"))

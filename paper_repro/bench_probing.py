@@ -11,6 +11,9 @@ Every chosen set's quality is the exact Gamma recomputed from scratch.
 Targets (issue 6): within 2x of the optimal count on every instance where the
 optimum is known; 10,000 edges (placement + Gamma of the initial set +
 Bronnimann-Goodrich) in under 10 s.
+
+Plot: ``figures/bench_probing.png`` (worst time per size against n, log-log).
+``python -m paper_repro.bench_probing [--quick] [--sizes 8,16,...] [--out DIR]``.
 """
 
 from __future__ import annotations
@@ -20,7 +23,7 @@ import time
 
 import numpy as np
 
-from paper_repro.benchlib import best_time, loglog_slope, write_results
+from paper_repro.benchlib import bench_cli, best_time, loglog_slope, plot_loglog, write_results
 from shapediam import Polygon
 from shapediam.probing.displacement import displacement_polytope
 from shapediam.probing.placement import initial_probes
@@ -119,8 +122,9 @@ def instance(family: str, n: int, seed: int, slack: float, milp: float) -> dict:
     return row
 
 
-def main(quick: bool = False) -> dict:
-    sizes = [8, 16, 32, 64, 128, 256] if quick else [8, 16, 32, 64, 128, 256, 512, 1024, 2048, 4096, 10000]
+def main(quick: bool = False, sizes=None) -> dict:
+    if sizes is None:
+        sizes = [8, 16, 32, 64, 128, 256] if quick else [8, 16, 32, 64, 128, 256, 512, 1024, 2048, 4096, 10000]
     rows = []
     for n in sizes:
         seeds = range(3) if n <= 64 else range(2) if n <= 1024 else range(1)
@@ -134,7 +138,7 @@ def main(quick: bool = False) -> dict:
                     print(f"  {family} n={n} seed={s} slack={slack}: bg={r['bg']} greedy={r['greedy']} "
                           f"unpaired={r['unpaired_probes']} opt={r['opt']} lb={r['lb']} t_bg={r['t_bg']:.3g}s "
                           f"t_setup={r['t_setup']:.3g}s", flush=True)
-    big = [r for r in rows if r["n"] >= 64]
+    big = [r for r in rows if r["n"] >= 64] or rows  # --sizes below 64: slopes over what was run
     ns = [r["n"] for r in big]
     with_opt = [r for r in rows if r["ref"] == "opt"]
     largest = max(r["n"] for r in rows)
@@ -171,6 +175,23 @@ def main(quick: bool = False) -> dict:
         "unpaired_over_paired_max": max(r["unpaired_probes"] / r["bg"] for r in rows),
         "unpaired_halfspaces_over_paired_probes_max": max(r["unpaired_halfspaces"] / r["bg"] for r in rows),
     }
+    def worst(key, finite=True):
+        ns_ = sorted({r["n"] for r in rows})
+        pts = [(n, max(r[key] for r in rows if r["n"] == n and not (finite and math.isnan(r[key])))) for n in ns_
+               if any(not math.isnan(r[key]) for r in rows if r["n"] == n)]
+        return tuple(zip(*pts)) if pts else ((), ())
+
+    for r in rows:
+        r["t_setup+bg"] = r["t_setup"] + r["t_bg"]
+    plot_loglog("bench_probing", {"placement + Gamma + Bronnimann-Goodrich": worst("t_setup+bg"),
+                                  "placement + Gamma of the initial set": worst("t_setup"),
+                                  "Bronnimann-Goodrich (selection)": worst("t_bg"),
+                                  "greedy deepest cut (selection)": worst("t_greedy"),
+                                  "exact MILP (capped)": worst("t_milp"),
+                                  "LP lower bound": worst("t_lp")},
+                "edges n", "Probe selection, worst instance per size")
+    for r in rows:
+        del r["t_setup+bg"]
     notes = __doc__ + (
         "\nColumns: probes = initial probes (2 per edge that holds them); t_setup = placement + Gamma of the "
         "initial set; t_bg / t_greedy / t_bg_unpaired = selection time; bg, greedy = probes chosen (after "
@@ -186,4 +207,4 @@ def main(quick: bool = False) -> dict:
 if __name__ == "__main__":
     import sys
 
-    print(main(quick="--quick" in sys.argv))
+    sys.exit(bench_cli("bench_probing", main, sizes_help="edge counts, e.g. 8,16,32"))

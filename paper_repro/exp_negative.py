@@ -12,7 +12,8 @@ are a control. Random polygons *with* parallel edges: a uniform member of the
 family of a random ``(Phi, t)`` (``Z`` uniform orientations, ``t_j`` uniform in
 ``[0.5, 1.5]``), which has ``Z`` pairs of parallel edges. Lattice polygons: the hull of ``k`` uniform points of the grid
 ``{0..N}^2``; their orientation vectors are exact integers, so the search is
-exact. ``run(quick)`` returns the table rows; the notebook
+exact. ``run(quick)`` returns the table rows (``python -m paper_repro.exp_negative
+[--quick] [--sets N] [--workers N | --scheduler ADDRESS]`` prints them); the notebook
 ``notebooks/rg_negative_results_experiment.py`` plots them.
 """
 
@@ -83,24 +84,35 @@ def _summarise(label, records) -> dict:
             "count_within_bound": all(r["count"] <= r["bound_2_pow_Z_minus_1"] for r in records)}
 
 
-def run(quick: bool = False, seed: int = 1993) -> dict:
-    """Both families of random parts; returns ``{"rows": [...], "records": {...}}``."""
+def run(quick: bool = False, seed: int = 1993, samples: int | None = None, workers: int | None = 1,
+        scheduler=None) -> dict:
+    """Both families of random parts; returns ``{"rows": [...], "records": {...}}``.
+
+    The polygons are drawn here, in order, from the two seeded streams (so
+    every row keeps its draws); the searches, one trial per polygon, run
+    through :func:`shapediam.parallel.run_trials` on ``workers`` local
+    processes or a Dask ``scheduler``, with the same records in every mode.
+    """
+    from shapediam.parallel import run_trials
+
     rng = np.random.default_rng(seed)
-    samples = 25 if quick else 200
-    rows, records = [], {}
+    samples = samples if samples is not None else (25 if quick else 200)
+    groups = []
     for n in ([4, 8] if quick else [3, 4, 6, 8, 10]):
-        recs = [analyse(random_polygon(rng, n)) for _ in range(samples)]
-        records[f"random n={n}"] = recs
-        rows.append(_summarise(f"random n={n}", recs))
+        groups.append((f"random n={n}", [random_polygon(rng, n) for _ in range(samples)]))
     rng_par = np.random.default_rng(seed + 1)  # own stream: the other rows keep their draws
-    for Z in ([4] if quick else [3, 4, 5, 6]):
-        recs = [analyse(random_parallel_polygon(rng_par, Z)) for _ in range(samples)]
-        records[f"parallel Z={Z}"] = recs
-        rows.append(_summarise(f"parallel Z={Z}", recs))
-    for N in ([3, 8] if quick else [2, 3, 5, 8, 12, 20]):
-        recs = [analyse(random_lattice_polygon(rng, N)) for _ in range(samples)]
-        records[f"lattice N={N}"] = recs
-        rows.append(_summarise(f"lattice N={N}", recs))
+    parallel = [(f"parallel Z={Z}", [random_parallel_polygon(rng_par, Z) for _ in range(samples)])
+                for Z in ([4] if quick else [3, 4, 5, 6])]
+    lattice = [(f"lattice N={N}", [random_lattice_polygon(rng, N) for _ in range(samples)])
+               for N in ([3, 8] if quick else [2, 3, 5, 8, 12, 20])]
+    groups += parallel + lattice
+    flat = run_trials(analyse, [P for _, polys in groups for P in polys], workers=workers, scheduler=scheduler)
+    rows, records, at = [], {}, 0
+    for label, polys in groups:
+        recs = flat[at:at + len(polys)]
+        at += len(polys)
+        records[label] = recs
+        rows.append(_summarise(label, recs))
     return {"rows": rows, "records": records}
 
 
@@ -136,8 +148,22 @@ def theorem5_in_floats(sizes=(10, 14, 18, 22), per: int = 10) -> list:
     return rows
 
 
-if __name__ == "__main__":  # pragma: no cover
+def main(quick: bool = False, n_sets: int | None = None, workers: int | None = 1, scheduler=None) -> str:
+    """The rows as JSON text (what ``python -m paper_repro.exp_negative`` prints)."""
     import json
 
-    out = run()
-    print(json.dumps(out["rows"], indent=1))
+    return json.dumps(run(quick, samples=n_sets, workers=workers, scheduler=scheduler)["rows"], indent=1)
+
+
+def cli(argv=None) -> int:
+    from paper_repro.benchlib import experiment_cli
+
+    return experiment_cli("exp_negative", main, argv, count_help="polygons per row (default 200, --quick 25)")
+
+
+if __name__ == "__main__":  # pragma: no cover
+    import sys
+
+    from paper_repro import exp_negative  # trials pickle by module name, not __main__
+
+    sys.exit(exp_negative.cli())

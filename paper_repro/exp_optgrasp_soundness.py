@@ -19,7 +19,8 @@ own model where vertices never move (:func:`~shapediam.planning.opt_grasp.verify
 The optimal planner runs on the same sets (its plans are verified too), and
 the smallest counterexample (fewest parts, then fewest stable orientations)
 is kept with its failing trace. ``python -m paper_repro.exp_optgrasp_soundness
-[--quick]`` writes ``paper_repro/results/exp_optgrasp_soundness.json/.md``.
+[--quick] [--sets N] [--workers N | --scheduler ADDRESS]`` writes
+``paper_repro/results/exp_optgrasp_soundness.json/.md``.
 """
 
 from __future__ import annotations
@@ -37,8 +38,55 @@ SIZES = (3, 4, 5, 6)
 EPS = (0.02, 0.05, 0.08)
 
 
-def run(n_sets: int = 2000, seed: int = 0, factors=(2.0, 1.0), with_optimal: bool = True):
+def _one_set(job):
+    """One trial: set ``i`` at every factor; its records and, if any, its migration counterexample."""
+    i, seed, factors, with_optimal = job
+    k = SIZES[i % len(SIZES)]
+    eps = EPS[(i // len(SIZES)) % len(EPS)]
+    parts = coinciding_parts(k, seed=seed + i)
+    records = []
+    smallest = None
+    opt = None
+    for factor in factors:
+        r = opt_grasp(parts, eps, factor=factor)
+        rep = verify_plan(parts, r.plan, max_failures=10**6)
+        wrong = [f for f in rep.failures if f.reason == "wrong leaf"]
+        if rep.correct:
+            cause = "ok"
+        elif not wrong:
+            cause = "unsplit"
+        else:
+            cause = "migration" if not verify_static(parts, r.plan) else "static"
+        rec = {"set": i, "k": k, "eps": eps, "factor": factor, "n": r.graph.n,
+               "q": max(len(c) for c in r.graph.maximal_cliques),
+               "cliques": bool(r.graph.all_components_cliques),
+               "length": r.plan.length, "correct": rep.correct, "cause": cause, "n_failures": rep.n_failures,
+               "rotation_margin": rep.rotation_margin}
+        if factor == 2.0 and with_optimal:
+            opt = optimal_plan(parts, eps)
+            orep = verify_plan(parts, opt)
+            rec["optimal_length"] = opt.length
+            rec["optimal_correct"] = orep.correct
+            # the same leaf rule as the printed DP (stop at sigma-equivalent parts)
+            ospec = optimal_plan(parts, eps, leaf_rule="spec")
+            rec["optimal_spec_length"] = ospec.length
+            rec["optimal_spec_correct"] = verify_plan(parts, ospec).correct
+        records.append(rec)
+        if factor == 2.0 and cause == "migration" and smallest is None:
+            smallest = {"size": (k, r.graph.n, r.plan.length, i), "set": i, "eps": eps, "parts": parts,
+                        "plan": r.plan, "failure": wrong[0], "n_failures": rep.n_failures,
+                        "optimal": opt if opt is not None else optimal_plan(parts, eps)}
+    return records, smallest
+
+
+def run(n_sets: int = 2000, seed: int = 0, factors=(2.0, 1.0), with_optimal: bool = True,
+        workers: int | None = 1, scheduler=None):
     """Check the printed DP on ``n_sets`` random part sets.
+
+    Set ``i`` draws its parts from seed ``seed + i`` alone, so the sets are
+    independent trials: ``workers`` local processes or a Dask ``scheduler``
+    (:func:`shapediam.parallel.iter_trials`) give the same records in the same
+    order as one process.
 
     Returns
     -------
@@ -52,44 +100,16 @@ def run(n_sets: int = 2000, seed: int = 0, factors=(2.0, 1.0), with_optimal: boo
         The smallest ``migration`` counterexample at factor 2: its parts, the
         printed plan, its first failure, and the optimal plan.
     """
+    from shapediam.parallel import iter_trials
+
+    jobs = [(i, seed, tuple(factors), with_optimal) for i in range(n_sets)]
     records = []
     smallest = None
-    for i in range(n_sets):
-        k = SIZES[i % len(SIZES)]
-        eps = EPS[(i // len(SIZES)) % len(EPS)]
-        parts = coinciding_parts(k, seed=seed + i)
-        opt = None
-        for factor in factors:
-            r = opt_grasp(parts, eps, factor=factor)
-            rep = verify_plan(parts, r.plan, max_failures=10**6)
-            wrong = [f for f in rep.failures if f.reason == "wrong leaf"]
-            if rep.correct:
-                cause = "ok"
-            elif not wrong:
-                cause = "unsplit"
-            else:
-                cause = "migration" if not verify_static(parts, r.plan) else "static"
-            rec = {"set": i, "k": k, "eps": eps, "factor": factor, "n": r.graph.n,
-                   "q": max(len(c) for c in r.graph.maximal_cliques),
-                   "cliques": bool(r.graph.all_components_cliques),
-                   "length": r.plan.length, "correct": rep.correct, "cause": cause, "n_failures": rep.n_failures,
-                   "rotation_margin": rep.rotation_margin}
-            if factor == 2.0 and with_optimal:
-                opt = optimal_plan(parts, eps)
-                orep = verify_plan(parts, opt)
-                rec["optimal_length"] = opt.length
-                rec["optimal_correct"] = orep.correct
-                # the same leaf rule as the printed DP (stop at sigma-equivalent parts)
-                ospec = optimal_plan(parts, eps, leaf_rule="spec")
-                rec["optimal_spec_length"] = ospec.length
-                rec["optimal_spec_correct"] = verify_plan(parts, ospec).correct
-            records.append(rec)
-            if factor == 2.0 and cause == "migration":
-                size = (k, r.graph.n, r.plan.length, i)
-                if smallest is None or size < smallest["size"]:
-                    smallest = {"size": size, "set": i, "eps": eps, "parts": parts, "plan": r.plan,
-                                "failure": wrong[0], "n_failures": rep.n_failures,
-                                "optimal": opt if opt is not None else optimal_plan(parts, eps)}
+    # streamed: with 10^5 sets, only the current smallest counterexample is kept
+    for recs, cand in iter_trials(_one_set, jobs, workers=workers, scheduler=scheduler):
+        records.extend(recs)
+        if cand is not None and (smallest is None or cand["size"] < smallest["size"]):
+            smallest = cand
     return records, smallest
 
 
@@ -132,11 +152,11 @@ def summarise(records) -> dict:
     return out
 
 
-def main(quick: bool = False):
+def main(quick: bool = False, n_sets: int | None = None, workers: int | None = 1, scheduler=None):
     from paper_repro.benchlib import write_results
 
-    n = 120 if quick else 2000
-    records, smallest = run(n)
+    n = n_sets if n_sets is not None else (120 if quick else 2000)
+    records, smallest = run(n, workers=workers, scheduler=scheduler)
     summary = summarise(records)
     if smallest is not None:
         f = smallest["failure"]
@@ -152,5 +172,13 @@ def main(quick: bool = False):
     return summary
 
 
+def cli(argv=None) -> int:
+    from paper_repro.benchlib import experiment_cli
+
+    return experiment_cli("exp_optgrasp_soundness", main, argv, count_help="part sets (default 2000, --quick 120)")
+
+
 if __name__ == "__main__":
-    print(main(quick="--quick" in sys.argv))
+    from paper_repro import exp_optgrasp_soundness  # trials pickle by module name, not __main__
+
+    sys.exit(exp_optgrasp_soundness.cli())
