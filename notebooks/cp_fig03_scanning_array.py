@@ -65,7 +65,8 @@ for d in dropped:
 ax.set_aspect("equal")
 ax.set_title(f"{bg.count} of {len(np.unique(probes.groups))} beams (BG; MILP optimum {milp.count}), "
              f"Gamma ratio {bg.gamma / S.gamma:.3f}; dotted: dropped")
-ax.set_xlabel("part moves along x past the beams")
+ax.set_xlabel("x (the part moves along x past the beams)")
+ax.set_ylabel("y (beam offset)")
 save_figure(fig, "cp_fig03_scanning_array")
 save_json({"beams": int(len(np.unique(probes.groups))), "dropped": len(dropped),
            "bg_beams": bg.count, "greedy_beams": gr.count, "milp_beams": milp.count, "milp_optimal": milp.optimal,
@@ -103,6 +104,7 @@ ax.bar(x - 0.27, [2 * r["optimum"] for r in cmp_rows], 0.27, label="2 x paired o
 ax.bar(x, [r["unpaired_optimum_halfspaces"] for r in cmp_rows], 0.27, label="unpaired optimum")
 ax.bar(x + 0.27, [r["unpaired_halfspaces"] for r in cmp_rows], 0.27, label="BG, unpaired")
 ax.set_xticks(x, [f"n={r['n']}/{r['seed']}" for r in cmp_rows], rotation=45, fontsize=7)
+ax.set_xlabel("part (edges n / seed)")
 ax.set_ylabel("half-spaces")
 ax.set_ylim(0, 17)
 ax.legend(fontsize=7, ncol=3, loc="upper left")

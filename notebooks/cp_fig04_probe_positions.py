@@ -63,11 +63,15 @@ for j, (k, s) in enumerate(cases.items()):
     ax.set_ylim(-0.6, 0.6)
     ax.set_aspect("equal")
     ax.set_title(k)
+    ax.set_xlabel("position along the edge")
+    if j == 0:  # one label per row: the panels share their axes and a label per panel overlaps the next
+        ax.set_ylabel("normal offset")
     bx.set_xlim(-0.5, 0.5)
     bx.set_ylim(-0.9, 0.9)
     bx.set_aspect("equal")
     bx.set_xlabel("delta (normal offset)")
-    bx.set_ylabel("r theta")
+    if j == 0:
+        bx.set_ylabel("r theta")
 save_figure(fig, "cp_fig04_probe_positions")
 
 # %%
@@ -107,5 +111,7 @@ for ax, pr, sel, title in ((axes[0], ends_T, best_e, "best 5 of the end probes")
     ch = pr.points[sel.indices]
     ax.plot(ch[:, 0], ch[:, 1], "o", color="C0", ms=6)
     ax.set_aspect("equal")
+    ax.set_xlabel("x")
+    ax.set_ylabel("y")
     ax.set_title(f"{title}\nGamma = {sel.gamma:.4g}")
 save_figure(fig, "cp_fig04_best5_triangle")

@@ -73,13 +73,18 @@ ax.annotate("", xy=p + 0.6 * n, xytext=p, arrowprops=dict(arrowstyle="->", color
 ax.annotate("n", p + 0.6 * n, color="C0")
 ax.plot(*c, "k+", ms=10)
 ax.set_aspect("equal")
-ax.legend(loc="lower right", fontsize=7)
+ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.12), fontsize=7)
 ax.set_title("a probe point before and after O")
 bx.loglog(sigmas, so, "o-", label=f"max |exact - eq. 1|, slope {slope:.2f}")
 bx.loglog(sigmas, so[0] * (sigmas / sigmas[0]) ** 2, "k--", lw=0.8, label="sigma^2")
 bx.set_xlabel("sigma")
+# Ticks at the sigmas measured, no minor labels (the default 2x10^-2, 3x10^-2, ... overlap).
+from matplotlib.ticker import NullFormatter  # noqa: E402
+
+bx.set_xticks(sigmas, [f"{s_:g}" for s_ in sigmas])
+bx.xaxis.set_minor_formatter(NullFormatter())
 bx.set_ylabel("second-order term of a reading")
-bx.legend()
+bx.legend(loc="upper left")
 cx.hist(mc.errors / mc.gamma, bins=20, alpha=0.6, label="exact readings")
 cx.hist(mc.errors_linear / mc.gamma, bins=20, alpha=0.6, label="eq. 1 readings")
 cx.axvline(1.0, color="k", lw=1)

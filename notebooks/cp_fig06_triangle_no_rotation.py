@@ -47,11 +47,13 @@ for i, (p, l) in enumerate(zip(probes.points, probes.directions)):
 ax.set_aspect("equal")
 ax.set_ylim(-0.9, 2.4)
 ax.set_title("probes in real space")
-for S, col, lab in ((S2, "C1", "p2 removed"), (S3, "C0", "three probes")):
+# Opaque fills, the smaller S on top: where they overlap the colour is S3's, so every colour drawn is one
+# of the legend's (translucent fills would blend into a third colour the legend does not show).
+for S, col, edge, lab in ((S2, "#fdd0a2", "C1", "p2 removed"), (S3, "#9ecae1", "C0", "three probes")):
     w = np.vstack([S.vertices, S.vertices[:1]])
-    bx.fill(w[:, 0], w[:, 1], color=col, alpha=0.3, ec=col, label=f"{lab}: area {S.area:.3g}, Gamma {S.gamma:.3g}")
+    bx.fill(w[:, 0], w[:, 1], fc=col, alpha=1.0, ec=edge, lw=1.2, label=f"{lab}: area {S.area:.3g}, Gamma {S.gamma:.3g}")
     far = S.vertices[np.argmax(np.linalg.norm(S.vertices, axis=1))]
-    bx.plot(*far, "o", color=col)
+    bx.plot(*far, "o", color=edge, zorder=3)
 t = np.linspace(-0.4, 0.4, 2)
 for k, n in enumerate(probes.normals):
     for sgn in (1, -1):

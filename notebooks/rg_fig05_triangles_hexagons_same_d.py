@@ -56,8 +56,9 @@ for k, Q in enumerate(members):
 ax.set_xlabel("φ (degrees)")
 ax.set_ylabel("d(φ)")
 ax.set_xlim(0, 180)
-ax.legend(loc="lower left", ncol=2)
-ax.set_title(f"five diameter functions, max |difference| = {maxdiff:.1e}")
+# Outside the axes: the five curves coincide everywhere, so any legend inside would cover them.
+ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), title="member")
+ax.set_title(f"five diameter functions\nmax |difference| = {maxdiff:.1e}")
 save_figure(fig, "rg_fig05_triangles_hexagons_same_d")
 save_json({"steps": steps, "edges": [Q.n for Q in members], "max_abs_difference": maxdiff,
            "theorem2_and_pieces_agree": checks}, "rg_fig05_same_d")

@@ -50,7 +50,8 @@ for b0 in tf.boundaries:
     a.axvline(deg(b0), color="0.7", ls="--", lw=0.8)
     b.axvline(deg(b0), color="0.7", ls="--", lw=0.8)
 a.set_ylabel("jaw distance")
-a.legend(loc="lower right", ncol=1)
+# Legends outside the axes, so that they cover no curve.
+a.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0))
 # Gamma as a step function, drawn per step to show the left-closed ends.
 for s, e, z, _ in tf.steps():
     xs = np.array([s, e])
@@ -68,7 +69,7 @@ b.set_xlabel("initial jaw orientation φ (degrees)")
 b.set_ylabel("Γ(φ) (degrees)")
 b.set_xlim(0, 180)
 b.set_yticks([0, 90, 180])
-b.legend(loc="center left")
+b.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0))
 save_figure(fig, "rg_fig09_transfer_function")
 
 # %% [markdown]

@@ -81,18 +81,28 @@ a.imshow(grid, aspect="auto", cmap="tab10", vmin=0, vmax=9, interpolation="neare
 for i, r in enumerate(rows):
     for j, c in enumerate(cols):
         if r[c]:
-            a.text(j, i, r[c], ha="center", va="center", fontsize=6)
-a.set_xticks(range(len(cols)), cols, fontsize=6, rotation=90)
-a.set_yticks(range(len(rows)), [f"x={r['x (deg)']:.1f}°" for r in rows], fontsize=6)
+            a.text(j, i, r[c], ha="center", va="center", fontsize=12, fontweight="bold",
+                   bbox=dict(boxstyle="round,pad=0.2", fc="white", ec="none", alpha=0.85))
+a.set_xticks(range(len(cols)), cols, fontsize=9)
+a.set_yticks(range(len(rows)), [f"x = {r['x (deg)']:.1f}°" for r in rows], fontsize=9)
+a.set_xlabel("vertex of G (blank: outside the row's clique)")
+a.set_ylabel("row: grasp angle x")
 a.grid(False)
-a.set_title(f"good partitions: {len(rows)} rows, {g.n} vertices")
+a.set_title(f"good partitions: {len(rows)} rows, {g.n} vertices (same letter: same block)")
 n = np.array([s["n"] for s in sweep])
 b.loglog(n, [s["rows"] for s in sweep], "o-", label="rows (generated partitions)")
 b.loglog(n, [s["atoms"] for s in sweep], "s--", label="atoms of A")
 b.loglog(n, n ** 3, "k:", label="n³ (Lemma 8)")
 b.set_xlabel("n (stable orientations)")
 b.set_ylabel("count")
-b.legend()
+# Plain numbers at round sizes, no minor labels: the default 2x10^1, 3x10^1, ... labels overlap.
+from matplotlib.ticker import NullFormatter  # noqa: E402
+
+xt = [t for t in (5, 10, 20, 50, 100, 200) if 0.8 * n.min() <= t <= 1.25 * n.max()]
+b.set_xticks(xt, [str(t) for t in xt])
+b.xaxis.set_minor_formatter(NullFormatter())
+b.tick_params(axis="x", which="minor", length=2)
+b.legend(loc="center right")
 save_figure(fig, "rg_fig11_good_partitions")
 save_json({"rows": rows, "sweep": sweep}, "rg_fig11_good_partitions")
 print(sweep)

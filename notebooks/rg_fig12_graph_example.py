@@ -48,7 +48,7 @@ print(f"plan length {res.plan.length}, verified {rep.correct}, rotation toleranc
       f" noise tolerance {rep.noise_tolerance:.4f}")
 
 # %%
-fig, axes = figure(1, 3, figsize=(11, 3.8), gridspec_kw={"width_ratios": [1, 1.1, 1.3]})
+fig, axes = figure(1, 3, figsize=(12, 3.8), gridspec_kw={"width_ratios": [1, 1.1, 1.3]})
 ax = axes[0]
 x0 = 0.0
 for (name, P), col in zip(parts, ("C0", "C1", "C2")):
@@ -70,19 +70,23 @@ by_d = {}
 for v in g.vertices:
     k = round(v.diameter, 6)
     by_d.setdefault(k, []).append(v.id)
+# Each vertex sits at its stable diameter on the vertical axis (exactly: no jitter); the vertices of one
+# clique are spread horizontally, and the edges between them drawn as arcs so that they stay apart.
 for k, ids in by_d.items():
     for j, i in enumerate(ids):
-        ang = 2 * math.pi * j / len(ids)
-        pos[i] = (0.35 * math.cos(ang), k + 0.12 * math.sin(ang))
-nx.draw_networkx_edges(g.graph, pos, ax=ax, edge_color="0.5")
+        pos[i] = (0.3 * j, g.vertices[i].diameter)
+nx.draw_networkx_edges(g.graph, pos, ax=ax, edge_color="0.5", arrows=True, arrowstyle="-",
+                       connectionstyle="arc3,rad=0.45", node_size=[size[v.part] for v in g.vertices])
 nx.draw_networkx_nodes(g.graph, pos, ax=ax, node_size=[size[v.part] for v in g.vertices], node_color="k")
 for v in g.vertices:
     px, py = pos[v.id]
-    ax.text(px + 0.08, py + 0.04, f"v{v.id + 1}: {v.part[0].upper()}, {math.degrees(v.phi):.0f}°, {v.diameter:.2f}", fontsize=6)
-ax.set_xlim(-0.6, 1.2)
-ax.set_ylim(0.75, 1.75)
+    ax.annotate(f"v{v.id + 1}: {v.part[0].upper()}, {math.degrees(v.phi):.0f}°, d = {v.diameter:.2f}", (px, py),
+                xytext=(0, 20 if v.id % 2 else 9), textcoords="offset points", ha="center", fontsize=6)
+ax.set_xlim(-0.35, 1.25)
+ax.set_ylim(0.85, 1.68)
+ax.set_xticks([])
 ax.tick_params(left=True, labelleft=True)
-ax.set_ylabel("stable diameter")
+ax.set_ylabel("stable diameter d")
 ax.set_title(f"G: n = {g.n}, cliques of {sorted(len(c) for c in g.maximal_cliques)}")
 
 

@@ -106,10 +106,15 @@ def test_exact_strip_always_hits_its_edge_paper_strip_does_not():
     # the corners where the rotation's motion is along that diagonal a vertex moves sqrt(2) sigma.
     t, s = sigma / 2, sigma / math.sqrt(2)
     adversarial = [np.array([sx * t, sy * t, st * s / r]) for sx in (-1, 1) for sy in (-1, 1) for st in (-1, 1)]
-    # Poses on the sphere ||o|| = sigma: the point motion, hence the strip test, is hardest there.
-    poses = list(random_poses(sigma, r, 150, seed=3, surface=True)) + adversarial
+    # Poses on the sphere ||o|| = sigma: the point motion, hence the strip test, is hardest there. The
+    # adversarial poses miss only by about sigma^2 / 8, so the rate over random poses is what is asserted:
+    # the printed half-width sends a probe to the wrong edge in most of them (2228 of 3000 at seed 3).
+    random = list(random_poses(sigma, r, 3000, seed=3, surface=True))
+    poses = random + adversarial
     assert np.allclose(weighted_norm(np.array(poses), r), sigma)
     assert _wrong_edges(P, exact, poses) == 0
+    missed = [_wrong_edges(P, paper, [o]) > 0 for o in random]
+    assert sum(missed) > len(random) // 2, sum(missed)
     assert _wrong_edges(P, paper, adversarial) > 0
 
 

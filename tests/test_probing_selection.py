@@ -10,6 +10,7 @@ from shapediam import Polygon
 from shapediam.errors import InvalidInputError
 from shapediam.probing.displacement import displacement_polytope
 from shapediam.probing.placement import grid_probes, initial_probes, scanning_array
+from shapediam.tolerance import REL_TOL
 from shapediam.probing.selection import (
     CoverProblem,
     best_subset_exhaustive,
@@ -124,18 +125,20 @@ def test_end_probes_do_not_contain_the_best_k_placement_on_a_quadrilateral():
 
 def test_end_probes_do_not_contain_the_minimum_count_placement():
     """Differs from 4.2 under the paper's own definition too (fewest probes reaching a quality level): on the
-    triangle, for a target between the grid's best 5 and the ends' best 5, the end probes need all 6 while a
-    mid-edge grid needs only 5."""
+    triangle, for every target from the grid's best 5 (0.002435) up to the ends' best 5 (0.002782), the end
+    probes need all 6 while a mid-edge grid needs 5 below its best 4 (0.0027732) and only 4 from there on."""
     T = Polygon(shapes.EQUILATERAL)
     ends = initial_probes(T, 0.02).probes
     grid = grid_probes(T, 0.02, 6)
     e5 = best_subset_exhaustive(ends, EPS, 5).gamma
+    g4 = best_subset_exhaustive(grid, EPS, 4).gamma
     g5 = best_subset_exhaustive(grid, EPS, 5).gamma
-    assert g5 < e5
-    target = 0.5 * (e5 + g5)
-    assert exhaustive_minimum(ends, EPS, target).count == len(ends) == 6
-    opt, _ = exact_milp(CoverProblem(grid, EPS, target))
-    assert opt.optimal and opt.count == 5
+    assert g5 < g4 < e5
+    for lo, hi, grid_count in ((g5, g4, 5), (g4, e5, 4)):
+        target = 0.5 * (lo + hi)
+        assert exhaustive_minimum(ends, EPS, target).count == len(ends) == 6
+        opt, _ = exact_milp(CoverProblem(grid, EPS, target))
+        assert opt.optimal and opt.count == grid_count, (lo, hi, opt.count)
 
 
 @given(convex_polygons(min_n=3, max_n=5))
@@ -168,12 +171,12 @@ def _paired_and_unpaired_optima(n, seed):
     h = unpaired.info["halfspaces"]
     assert recheck(pr, unpaired) <= pb.target * (1 + 1e-9)
     assert paired.count <= unpaired.count <= h <= 2 * paired.count
-    return paired.count, h
     # The chosen half-spaces alone (not their probes' partners) already reach the target: conv(D) holds the ball.
     d = np.vstack([pr.rows, -pr.rows])[unpaired.info["elements"]] / (2 * EPS)
     from scipy.spatial import ConvexHull
 
-    assert 1 / np.min(-ConvexHull(d).equations[:, 3]) <= pb.target * (1 + 1e-9)
+    assert 1 / np.min(-ConvexHull(d).equations[:, 3]) <= pb.target * (1 + REL_TOL)
+    return paired.count, h
 
 
 @pytest.mark.parametrize("n, seed, c, h", [(8, 0, 3, 6), (12, 1, 5, 9), (16, 0, 5, 10)])

@@ -4,7 +4,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import assume, given
 from hypothesis import strategies as st
 
 from shapediam import InvalidInputError, Polygon, diameter_function, width_bruteforce
@@ -21,7 +21,7 @@ from shapediam.reconstruction import (
     same_diameter_function,
     zonogon_from_phi_t,
 )
-from shapediam.tolerance import REL_TOL
+from shapediam.tolerance import ANGLE_TOL, REL_TOL
 from tests import shapes
 from tests.strategies import convex_polygons
 
@@ -33,11 +33,39 @@ def _max_diff(d1, d2):
 
 
 # -- Lemma 1 --------------------------------------------------------------------------
+def _lemma1_by_brute_force(P, h=1e-6):
+    """(n, p, m, k, maxima) from the vertices alone: edge orientations mod pi give the transitions and the
+    parallel pairs; brute-force one-sided width slopes at each transition say minimum, kink or maximum."""
+    e = np.roll(P.vertices, -1, axis=0) - P.vertices
+    o = np.sort(np.remainder(np.arctan2(e[:, 1], e[:, 0]), math.pi))
+    gaps = np.diff(np.append(o, o[0] + math.pi))
+    p = int(np.count_nonzero(gaps <= ANGLE_TOL))
+    phi = o[gaps > ANGLE_TOL]
+    w0 = width_bruteforce(P.vertices, phi)
+    left = (w0 - width_bruteforce(P.vertices, phi - h)) / h
+    right = (width_bruteforce(P.vertices, phi + h) - w0) / h
+    m = int(np.count_nonzero((left < 0) & (right > 0)))
+    k = int(np.count_nonzero(np.sign(left) == np.sign(right)))
+    maxima = int(np.count_nonzero((left > 0) & (right < 0)))
+    return len(e), p, m, k, maxima, len(phi)
+
+
 @given(convex_polygons())
 def test_lemma1_random_polygons(P):
     c = lemma1_counts(P)
     assert c.holds, c
     assert c.n - c.p == c.m + c.k
+    # The content, not only the bookkeeping: counted from the vertices and brute-force slopes (no diameter
+    # function), every transition is a minimum or a kink, never a maximum, and there are n - p of them.
+    d = diameter_function(P)
+    x_left, x_right = d._phase_pair
+    # A crest within 1e-4 rad of a transition (near-right angle) makes the one-sided slope over h unresolvable.
+    assume(np.min(np.abs(np.concatenate([x_left, x_right]))) > 1e-4)
+    assume(np.min(np.diff(np.append(d.transitions, d.transitions[0] + math.pi))) > 1e-5)
+    n, p, m, k, maxima, Z = _lemma1_by_brute_force(P)
+    assert maxima == 0 and Z == m + k
+    assert n - p == m + k
+    assert (n, p, m, k) == (c.n, c.p, c.m, c.k)
 
 
 @given(convex_polygons(min_n=4, parallel_edges=True))
