@@ -26,7 +26,7 @@
 # *unsplit* (a sub-clique left as a multi-part leaf although a grasp splits it:
 # with eps, restricting a table row to a sub-clique can hide its split).
 # `factor` is the graph's join threshold in units of eps: 1 as printed (G_eps),
-# 2 for the reading model of spec.md.
+# 2 for the package's reading model (docs/formats.md).
 
 # %%
 from collections import Counter

@@ -17,7 +17,7 @@
 # SUBOPTIMAL's plan needs at most q' grasps (3.5.1); Section 4 conjectures that its
 # *average* length is nearer log q' and asks to compare it with the optimal plan.
 # On random libraries of k parts whose smallest stable diameters coincide (eps =
-# 0.02), we plan with SUBOPTIMAL (package variant, correct under spec.md's reading
+# 0.02), we plan with SUBOPTIMAL (package variant, correct under the package's reading
 # model) and with the optimal planner, verify both, and plot worst-case and mean
 # lengths (mean: every part equally likely, uniform initial orientation) against
 # q', the largest clique of the graph of stable diameters, with least-squares fits

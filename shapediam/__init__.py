@@ -36,7 +36,29 @@ from .reconstruction import diameter_from_phi_t, lemma1_counts, phi_t_from_diame
 from .squeeze import TransferFunction, transfer_function
 from .validity import printed_conditions, validate_diameter_function
 
-__version__ = "0.1.0"
+
+
+def _version() -> str:
+    """The installed distribution's version; a bare source tree reads pyproject.toml."""
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version("shapediam")
+    except PackageNotFoundError:
+        pass
+    # Running from a checkout that was never installed (PYTHONPATH=.): the
+    # version is written once, in pyproject.toml.
+    import tomllib
+    from pathlib import Path
+
+    try:
+        with open(Path(__file__).resolve().parent.parent / "pyproject.toml", "rb") as fh:
+            return tomllib.load(fh)["project"]["version"]
+    except (OSError, KeyError, tomllib.TOMLDecodeError):
+        return "0+unknown"
+
+
+__version__ = _version()
 
 __all__ = [
     "Polygon",

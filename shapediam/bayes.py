@@ -109,13 +109,18 @@ def random_grasping(parts, sigma: float, *, target: float = 0.99, trials: int = 
     -------
     RandomGraspingResult
     """
-    sigma = float(sigma)
-    if not math.isfinite(sigma) or sigma <= 0:
-        raise InvalidInputError(f"sigma must be a finite number > 0, got {sigma}")
+    from .checks import integer, positive, real
+
+    sigma = positive("sigma", sigma)
+    target = real("target", target)
+    trials = integer("trials", trials, low=1)
+    max_grasps = integer("max_grasps", max_grasps, low=1)
     if not 0 < target < 1:
         raise InvalidInputError(f"target must be in (0, 1), got {target}")
     sp = space if space is not None else HypothesisSpace(parts, sigma)
-    rng = np.random.default_rng(seed)
+    from .checks import rng as checked_rng
+
+    rng = checked_rng("seed", seed)
     k = len(sp.names)
     with np.errstate(divide="ignore"):
         log_prior = np.log(sp.prior) - math.log(k)

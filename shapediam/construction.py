@@ -303,6 +303,9 @@ def compare_functions(f, g, samples: int = 4096) -> FunctionComparison:
     end or where ``n(phi)`` is parallel to ``w``: that gives the exact sup
     norm. Values at ``samples`` evenly spaced angles of S^1 are compared too.
     """
+    from .checks import integer
+
+    samples = integer("samples", samples, low=2, high=10**7)
     f, g = _as_function(f), _as_function(g)
     scale = max(f.scale, g.scale)
     tf, tg = f.transitions, g.transitions

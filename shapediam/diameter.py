@@ -20,13 +20,20 @@ from functools import cached_property
 
 import numpy as np
 
-from .errors import InvalidInputError
+from .errors import GeometryError, InvalidInputError
 from .polygon import Polygon
 from .tolerance import ANGLE_TOL, REL_TOL, mod_2pi
 
 __all__ = ["DiameterFunction", "diameter_function", "width_bruteforce"]
 
 PI = math.pi
+
+
+def _angles(phi) -> np.ndarray:
+    """Finite angles as a float array (InvalidTypeError / InvalidInputError otherwise)."""
+    from .checks import array
+
+    return array("phi", phi)
 
 
 def _ro(a) -> np.ndarray:
@@ -66,9 +73,20 @@ class DiameterFunction:
     """
 
     def __init__(self, transitions, l, alpha, perimeters=None, polygon: Polygon | None = None):
-        phi = np.asarray(transitions, float)
-        l = np.asarray(l, float)
-        alpha = np.asarray(alpha, float)
+        from .checks import array
+
+        phi = array("transitions", transitions, ndim=1)
+        l = array("l", l, ndim=1)
+        alpha = array("alpha", alpha, ndim=1)
+        if perimeters is not None:
+            # +inf is kept: the summed edge length of a part near 1e308 overflows, and to_dict refuses it then.
+            perimeters = array("perimeters", perimeters, shape=phi.shape, finite=False)
+            if np.any(np.isnan(perimeters)) or np.any(perimeters <= 0):
+                raise InvalidInputError("every perimeter t_j must be a positive number")
+        if polygon is not None and not isinstance(polygon, Polygon):
+            from .errors import InvalidTypeError
+
+            raise InvalidTypeError(f"polygon must be a Polygon or None, got {type(polygon).__name__}")
         if not (phi.ndim == 1 and phi.shape == l.shape == alpha.shape and len(phi) >= 1):
             raise InvalidInputError("transitions, l and alpha must be 1-d arrays of one length")
         if np.any(np.diff(phi) <= 0) or phi[0] < 0 or phi[-1] >= PI:
@@ -248,15 +266,15 @@ class DiameterFunction:
         return np.where(j < 0, self.Z - 1, j)
 
     def __call__(self, phi):
-        """``d(phi)``, vectorised; any real angles (period pi)."""
-        x = np.asarray(phi, float)
+        """``d(phi)``, vectorised; any finite real angles (period pi), ``()`` or ``(k,)`` float."""
+        x = _angles(phi)
         j = self.piece_index(x)
         v = self._l[j] * np.cos(x + self._alpha[j] + PI * self._period_shift(x, j))
         return v if v.ndim else float(v)
 
     def derivative(self, phi):
         """``d'(phi)`` (right derivative at transitions)."""
-        x = np.asarray(phi, float)
+        x = _angles(phi)
         j = self.piece_index(x)
         v = -self._l[j] * np.sin(x + self._alpha[j] + PI * self._period_shift(x, j))
         return v if v.ndim else float(v)
@@ -295,7 +313,19 @@ class DiameterFunction:
         return _ro(rows)
 
     def to_dict(self) -> dict:
-        """The fields ``shapediam diameter`` prints (spec.md)."""
+        """The fields ``shapediam diameter`` prints.
+
+        Raises
+        ------
+        GeometryError
+            If a perimeter ``t(phi_j)`` is beyond the float range (parts of
+            size near 1e308): JSON never holds a non-finite number.
+        """
+        bad = np.flatnonzero(~np.isfinite(self.perimeters))
+        if bad.size:
+            j = int(bad[0])
+            raise GeometryError(f"coordinates out of range: the perimeter t at transition {self._phi[j]:.6g} "
+                                "(the summed length of the edges at that orientation) is larger than the largest float")
         d = {
             "transitions": self._phi.tolist(),
             "perimeters": self.perimeters.tolist(),
@@ -391,9 +421,13 @@ def width_bruteforce(points, phi) -> np.ndarray:
     -------
     (a,) float
     """
-    pts = np.asarray(points, float)
+    from .polygon import as_points
+
+    pts = as_points(points)
+    if len(pts) == 0:
+        raise InvalidInputError("points must hold at least one point")
     pts = pts - pts.mean(axis=0)
-    phi = np.atleast_1d(np.asarray(phi, float))
+    phi = np.atleast_1d(_angles(phi))
     nx, ny = -np.sin(phi), np.cos(phi)
     x, y = np.ascontiguousarray(pts[:, 0]), np.ascontiguousarray(pts[:, 1])
     # Angles in blocks so the (points x angles) projection stays ~2^20

@@ -123,6 +123,10 @@ def sigma_equivalent(A, B, tol: float | None = None) -> list[tuple[float, float]
     ``tol`` defaults to the length tolerance of the tolerance policy (exact
     equivalence); with ``tol = eps`` it is the test "R(e) is empty" of 3.4.
     """
+    if tol is not None:
+        from .checks import nonnegative
+
+        tol = nonnegative("tol", tol)
     _, tA = _prep(A)
     _, tB = _prep(B)
     if tol is None:
@@ -166,6 +170,10 @@ def zonogon_minimum_values(s1: float, V) -> tuple[np.ndarray, np.ndarray, np.nda
     values : (4,) stable diameters at 90, 130 (part 1) and 60, 120 (part 2)
     gens1, gens2 : (3,) generator lengths of the two parts
     """
+    from .checks import array, positive
+
+    s1 = positive("s1", s1)
+    V = array("V", V, shape=(2,))
     r = math.radians
     V = np.asarray(V, float)
     s2, s3 = _decompose(V, r(90), r(130))
@@ -206,6 +214,10 @@ def fig10_pair(min_ratio: float = 0.05, min_gap_deg: float = 5.0):
     eps at least this), ``d0`` (their common stable diameter at 0) and the
     generators.
     """
+    from .checks import positive
+
+    min_ratio = positive("min_ratio", min_ratio)
+    min_gap_deg = positive("min_gap_deg", min_gap_deg)
     from scipy.optimize import minimize
 
     from .reconstruction import zonogon_from_phi_t

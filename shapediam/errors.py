@@ -10,6 +10,7 @@ from __future__ import annotations
 __all__ = [
     "ShapediamError",
     "InvalidInputError",
+    "InvalidTypeError",
     "GeometryError",
     "DegenerateGeometryError",
     "InvalidDiameterFunctionError",
@@ -18,6 +19,8 @@ __all__ = [
     "SolverError",
     "UniqueFamilyError",
     "OutputError",
+    "TimeLimitError",
+    "ResourceLimitError",
 ]
 
 
@@ -27,6 +30,13 @@ class ShapediamError(Exception):
 
 class InvalidInputError(ShapediamError, ValueError):
     """A parameter is out of its domain (eps <= 0, a negative count, ...)."""
+
+
+class InvalidTypeError(InvalidInputError, TypeError):
+    """An argument of the wrong kind (a string for a count, None for a polygon, ...).
+
+    Also a ``TypeError``, so code that catches the builtin keeps working.
+    """
 
 
 class GeometryError(InvalidInputError):
@@ -49,7 +59,7 @@ class InvalidDiameterFunctionError(InvalidInputError):
 
 
 class FileFormatError(ShapediamError, ValueError):
-    """A parts, plan, function or segments file that does not follow spec.md."""
+    """A parts, plan, function or segments file that does not follow its format (docs/formats.md)."""
 
 
 class SigmaEquivalentError(ShapediamError):
@@ -70,3 +80,27 @@ class UniqueFamilyError(ShapediamError):
 
 class OutputError(ShapediamError):
     """An output file that cannot be written (missing folder, permissions)."""
+
+
+class TimeLimitError(ShapediamError):
+    """Work that passed the time limit it was given (``time_limit=`` or a budget).
+
+    ``limit`` is the limit in seconds, ``what`` what was running.
+    """
+
+    def __init__(self, message: str, limit: float | None = None, what: str | None = None):
+        super().__init__(message)
+        self.limit = limit
+        self.what = what
+
+
+class ResourceLimitError(ShapediamError):
+    """A request whose predicted memory exceeds the limit, refused before allocating.
+
+    ``predicted`` and ``limit`` are in bytes.
+    """
+
+    def __init__(self, message: str, predicted: float | None = None, limit: int | None = None):
+        super().__init__(message)
+        self.predicted = predicted
+        self.limit = limit

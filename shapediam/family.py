@@ -34,8 +34,11 @@ from functools import cached_property
 
 import numpy as np
 
+from .checks import rng as _checked_rng
+
+from .budget import as_budget
 from .diameter import DiameterFunction, diameter_function
-from .errors import InvalidInputError, UniqueFamilyError
+from .errors import InvalidInputError, SolverError, UniqueFamilyError
 from .polygon import Polygon
 from .segments import match_orientations
 from .tolerance import ANGLE_TOL, length_tol
@@ -134,6 +137,9 @@ class PolygonFamily:
 
     @classmethod
     def from_diameter(cls, d: DiameterFunction) -> "PolygonFamily":
+        from .checks import instance
+
+        instance("d", d, DiameterFunction)
         return cls(d.transitions, d.perimeters)
 
     @classmethod
@@ -160,15 +166,36 @@ class PolygonFamily:
 
     @property
     def scale(self) -> float:
-        return float(self._t.sum() / 2)
+        # Halves first (exact): the half-perimeter of a part near 1e308 is a float even when t.sum() is not.
+        return float(np.sum(self._t / 2))
 
     @cached_property
     def _rhs(self) -> np.ndarray:
-        return _ro(self._U.T @ self._t / 2)
+        return _ro(self._U.T @ (self._t / 2))  # halves first: no overflow for parts near 1e308
+
+    def predicted_basis_bytes(self) -> int:
+        """Peak bytes of computing :attr:`null_basis`: the SVD's ``(Z, Z)`` factor and the basis.
+
+        Measured peaks: 1.02-1.08 times this for ``Z = 1000, 2000``.
+        """
+        return 16 * self.Z * self.Z
+
+    def reserve(self, budget=None) -> None:
+        """Refuse (:class:`~shapediam.errors.ResourceLimitError`) a null basis beyond the memory limit."""
+        if "null_basis" in self.__dict__:
+            return
+        as_budget(budget).reserve(self.predicted_basis_bytes(),
+                                  f"the family's dense null-space basis (Z = {self.Z} transitions, a {self.Z} x "
+                                  f"{self.Z} SVD factor)")
 
     @cached_property
     def null_basis(self) -> np.ndarray:
-        """Orthonormal basis of ``{y : U^T y = 0}``, ``(Z, Z - 2)`` float."""
+        """Orthonormal basis of ``{y : U^T y = 0}``, ``(Z, Z - 2)`` float.
+
+        Refused before allocating when :meth:`predicted_basis_bytes` exceeds
+        the memory limit (:mod:`shapediam.budget`).
+        """
+        self.reserve()
         _, _, vt = np.linalg.svd(self._U.T)
         return _ro(vt[2:].T)
 
@@ -259,16 +286,24 @@ class PolygonFamily:
         N = self.null_basis
         k = N.shape[1]
         A = np.vstack([N, -N])
-        b = np.concatenate([self._t - self.centre, self.centre])
+        # The box scales with t; HiGHS's tolerances are absolute (1e-7), so the LPs are solved for t
+        # divided by a power of two near its largest entry (exact) and scaled back: parts of size
+        # 1e-300 or 1e300 get the box of a part of size 1.
+        s = math.ldexp(1.0, math.frexp(float(self._t.max()))[1] - 1)
+        b = np.concatenate([self._t / s - self.centre / s, self.centre / s])
         lo, hi = np.zeros(k), np.zeros(k)
         for i in range(k):
             c = np.zeros(k)
             c[i] = 1.0
-            lo[i] = linprog(c, A_ub=A, b_ub=b, bounds=[(None, None)] * k, method="highs").fun
-            hi[i] = -linprog(-c, A_ub=A, b_ub=b, bounds=[(None, None)] * k, method="highs").fun
+            for sign, out in ((1.0, lo), (-1.0, hi)):
+                res = linprog(sign * c, A_ub=A, b_ub=b, bounds=[(None, None)] * k, method="highs")
+                if res.status != 0 or res.fun is None:
+                    raise SolverError(f"the family's bounding-box LP failed: {res.message}")
+                out[i] = sign * res.fun * s
         return lo, hi
 
-    def sample_params(self, count: int, seed=None, method: str = "auto", margin: float = 0.0) -> np.ndarray:
+    def sample_params(self, count: int, seed=None, method: str = "auto", margin: float = 0.0,
+                      time_limit: float | None = None, budget=None) -> np.ndarray:
         """``count`` parameter vectors drawn uniformly from the polytope, ``(count, Z)``.
 
         ``method="rejection"`` is exactly uniform (uniform points of the
@@ -279,12 +314,18 @@ class PolygonFamily:
         the sub-polytope ``margin t_j <= a_j <= (1 - margin) t_j``: every edge
         of the member is at least ``margin t_j`` long (it contains the
         centre, so it has the same dimension).
+
+        ``time_limit`` (seconds) or ``budget`` (:class:`shapediam.budget.Budget`)
+        bound the work: :class:`~shapediam.errors.TimeLimitError` when passed;
+        the null basis is refused beyond the budget's memory limit.
         """
         _check_count(count)
+        bud = as_budget(budget, time_limit, "family time limit")
+        self.reserve(bud)
         if not (0.0 <= margin < 0.5):
             raise InvalidInputError(f"margin must lie in [0, 1/2), got {margin}")
         lower, upper = margin * self._t, (1.0 - margin) * self._t
-        rng = np.random.default_rng(seed)
+        rng = _checked_rng("seed", seed)
         k = self.dimension
         if method == "auto":
             method = "rejection" if k <= 5 else "hit-and-run"
@@ -294,6 +335,7 @@ class PolygonFamily:
             lo, hi = self._bounding_box
             tries = 0
             while len(out) < count:
+                bud.tick(len(out), count, "sampling family members (rejection)")
                 ys = rng.uniform(lo, hi, size=(max(64, 4 * count), k))
                 a = self.centre + ys @ N.T
                 ok = np.all((a >= lower) & (a <= upper), axis=1)
@@ -311,33 +353,42 @@ class PolygonFamily:
                 lo_s, hi_s = self._chord(y, d, lower, upper)
                 y = y + rng.uniform(lo_s, hi_s) * d
                 step += 1
+                if step & 0x3F == 0:
+                    bud.tick(len(out), count, "sampling family members (hit-and-run)")
                 if step > burn and step % thin == 0:
                     out.append(np.clip(self.centre + N @ y, lower, upper))
         else:
             raise InvalidInputError(f"unknown sampling method {method!r}")
         return _ro(np.array(out).reshape(count, self.Z))
 
-    def sample(self, count: int, seed=None, method: str = "auto", margin: float = 0.0) -> list:
+    def sample(self, count: int, seed=None, method: str = "auto", margin: float = 0.0,
+               time_limit: float | None = None, budget=None) -> list:
         """``count`` distinct member polygons drawn from the polytope.
 
         Distinct means parameter vectors more than ``length_tol`` apart in
         some coordinate: one ``a`` is one polygon up to translation (its edge
         vectors are ``a_j u_j`` and ``-(t_j - a_j) u_j``), so this is checked
-        on the ``a`` in O(K log K).
+        on the ``a`` in O(K log K). ``time_limit`` / ``budget`` as in
+        :meth:`sample_params`.
         """
         _check_count(count)
-        rng = np.random.default_rng(seed)
+        bud = as_budget(budget, time_limit, "family time limit")
+        rng = _checked_rng("seed", seed)
         tol = length_tol(self.scale)
         acc = np.zeros((0, self.Z))
         for _ in range(100):
             if len(acc) >= count:
                 break
-            new = self.sample_params(count - len(acc), seed=rng, method=method, margin=margin)
+            new = self.sample_params(count - len(acc), seed=rng, method=method, margin=margin, budget=bud)
             cand = np.vstack([acc, new])
             acc = cand[_unique_rows(cand, tol)][:count]
         else:  # pragma: no cover - a polytope of positive dimension has a continuum of members
             raise InvalidInputError(f"could not draw {count} distinct members")
-        return [self.member(a) for a in acc]
+        out = []
+        for a in acc:
+            bud.tick(len(out), len(acc), "building family members")
+            out.append(self.member(a))
+        return out
 
     # -- extreme members ------------------------------------------------------------------------------
     def extreme_params(self) -> np.ndarray:
@@ -386,6 +437,9 @@ class PolygonFamily:
 
 
 def _check_count(count) -> None:
+    from .checks import integer
+
+    count = integer("count", count)
     if count < 0:
         raise InvalidInputError(f"count must be >= 0, got {count}")
     if count > MAX_COUNT:

@@ -2,7 +2,7 @@
 
 Vertices are the stable orientations in ``[0, pi)`` of every part; two
 vertices are joined when their stable diameters differ by at most a
-*threshold*. The paper's ``G_eps`` uses ``threshold = eps``; with spec.md's
+*threshold*. The paper's ``G_eps`` uses ``threshold = eps``; with the package's
 reading model (a reading is the diameter plus noise in ``[-eps, eps]``, and
 the nearest branch is taken) two diameters up to ``2 eps`` apart can give the
 same reading, so the package's planners build the graph with
@@ -193,8 +193,10 @@ class Vertex:
 
 def as_library(parts) -> tuple[tuple[str, ...], tuple[Polygon, ...]]:
     """Names and polygons from Parts, ``(name, Polygon)`` or ``(name, vertices)`` pairs."""
+    from .checks import sequence
+
     names, polys = [], []
-    for p in parts:
+    for p in sequence("parts", parts):
         if isinstance(p, Part):
             name, poly = p.name, p.polygon
         else:
@@ -479,7 +481,7 @@ class StableDiameterGraph:
         Sensor error bound (> 0).
     factor : float
         Vertices are joined when their diameters differ by at most
-        ``factor * eps`` (1: the paper's ``G_eps``; 2: spec.md's reading
+        ``factor * eps`` (1: the paper's ``G_eps``; 2: the package's reading
         model, where two diameters ``2 eps`` apart can give one reading).
 
     Attributes
@@ -492,8 +494,12 @@ class StableDiameterGraph:
     """
 
     def __init__(self, parts, eps: float, factor: float = 1.0):
-        if not (isinstance(eps, (int, float)) and math.isfinite(eps) and eps > 0):
-            raise InvalidInputError(f"eps must be a positive finite number, got {eps!r}")
+        from .checks import positive
+
+        eps = positive("eps", eps)
+        factor = positive("factor", factor)
+        if not math.isfinite(factor * eps):
+            raise InvalidInputError(f"factor * eps = {factor:g} * {eps:g} is larger than the largest float")
         self.library = parts if isinstance(parts, PartLibrary) else PartLibrary(parts)
         self.eps = float(eps)
         self.factor = float(factor)
@@ -631,7 +637,7 @@ def stable_diameter_graph(parts, eps: float, factor: float = 1.0) -> StableDiame
         Sensor error bound.
     factor : float, default 1
         Join threshold as a multiple of eps (1 as in the paper; 2 for the
-        reading model of spec.md).
+        reading model of docs/formats.md).
     """
     return StableDiameterGraph(parts, eps, factor)
 

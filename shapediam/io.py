@@ -1,23 +1,33 @@
-"""Reading and writing the files of spec.md, atomically.
+"""Reading and writing shapediam's files (``docs/formats.md``), atomically.
 
 Parts files, plan files, diameter-function files and segment files are JSON.
 Readers raise :class:`~shapediam.errors.FileFormatError` naming what is wrong;
-writers never leave a half-written file (write to a temporary file in the
-same folder, then rename).
+they read at most a bounded number of bytes (:func:`max_input_size`, 64 MiB
+by default) and ``"-"`` is standard input. Writers never leave a half-written
+file or a temporary behind (a temporary file in the same folder, then a
+rename), write through devices and FIFOs instead of replacing them, and keep
+a replaced file's mode; ``"-"`` is standard output.
 """
 
 from __future__ import annotations
 
+import contextlib
+import contextvars
 import json
 import os
+import re
+import stat
+import sys
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
-from .errors import FileFormatError, GeometryError, OutputError
+from .errors import FileFormatError, GeometryError, InvalidInputError, OutputError
 from .polygon import Polygon
 
-__all__ = ["Part", "read_json", "read_parts", "parts_to_json", "write_json_atomic", "write_bytes_atomic", "dumps"]
+__all__ = ["Part", "read_json", "read_parts", "parts_to_json", "write_json_atomic", "write_bytes_atomic", "dumps",
+           "read_input_bytes", "write_stdout", "parse_size", "max_input_size", "input_size_limit",
+           "DEFAULT_MAX_INPUT_SIZE", "MAX_INPUT_SIZE_ENV", "STDIO"]
 
 
 @dataclass(frozen=True)
@@ -32,26 +42,179 @@ class Part:
         return self.polygon.hull_used
 
 
-def read_json(path, what: str = "file"):
-    """Parse a JSON file, turning every failure into FileFormatError."""
-    p = Path(path)
+# ---------------------------------------------------------------- reading, bounded
+
+#: The file name that means standard input (as an input) or standard output (as ``-o``).
+STDIO = "-"
+#: Inputs larger than this many bytes are refused (64 MiB: the largest shapediam file in practice is a few MiB).
+DEFAULT_MAX_INPUT_SIZE = 64 * 2**20
+#: Environment variable overriding the default limit (same syntax as ``--max-input-size``).
+MAX_INPUT_SIZE_ENV = "SHAPEDIAM_MAX_INPUT_SIZE"
+
+_READ_CHUNK = 2**20
+_limit_override: contextvars.ContextVar[int | None] = contextvars.ContextVar("shapediam_max_input_size", default=None)
+_SIZE_RE = re.compile(r"\s*(\d+(?:\.\d*)?|\.\d+)\s*(?:([kmgt])(i?b)?|(b))?\s*", re.IGNORECASE)
+_UNIT_POWER = {"k": 1, "m": 2, "g": 3, "t": 4}
+
+
+def parse_size(text) -> int:
+    """A byte count from ``"65536"``, ``"10M"``, ``"1.5GiB"`` or ``"10MB"``.
+
+    ``K``, ``M``, ``G``, ``T`` and ``KiB`` ... ``TiB`` are powers of 1024;
+    ``KB`` ... ``TB`` are powers of 1000 (the GNU coreutils convention); a
+    bare number or ``B`` is bytes. The result is at least 1.
+
+    Raises
+    ------
+    InvalidInputError
+        Not a size, or smaller than one byte.
+    """
+    if isinstance(text, int) and not isinstance(text, bool):
+        value = text
+    else:
+        m = _SIZE_RE.fullmatch(str(text))
+        if m is None:
+            raise InvalidInputError(f"{text!r} is not a size (examples: 65536, 10M, 1.5G, 100MB)")
+        number, unit, suffix = m.group(1), m.group(2), m.group(3)
+        base = 1000 if suffix and suffix.lower() == "b" else 1024
+        value = int(float(number) * base ** _UNIT_POWER[unit.lower()]) if unit else int(float(number))
+    if value < 1:
+        raise InvalidInputError(f"a size must be at least 1 byte, got {text!r}")
+    return value
+
+
+def max_input_size() -> int:
+    """The input size limit in force: :func:`input_size_limit`, else the environment, else the default."""
+    limit = _limit_override.get()
+    if limit is not None:
+        return limit
+    env = os.environ.get(MAX_INPUT_SIZE_ENV)
+    if env is None or not env.strip():
+        return DEFAULT_MAX_INPUT_SIZE
     try:
-        text = p.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise FileFormatError(f"{what} {str(p)!r} does not exist") from None
-    except IsADirectoryError:
-        raise FileFormatError(f"{what} {str(p)!r} is a directory") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise FileFormatError(f"cannot read {what} {str(p)!r}: {exc}") from None
+        return parse_size(env)
+    except InvalidInputError as exc:
+        raise InvalidInputError(f"environment variable {MAX_INPUT_SIZE_ENV}: {exc}") from None
+
+
+@contextlib.contextmanager
+def input_size_limit(limit):
+    """Within the block, inputs read by :func:`read_json` are limited to ``limit`` bytes.
+
+    ``limit`` is an int or a size string (:func:`parse_size`); ``None``
+    leaves the limit in force unchanged. The command line's
+    ``--max-input-size`` is this.
+    """
+    token = _limit_override.set(parse_size(limit)) if limit is not None else None
+    try:
+        yield
+    finally:
+        if token is not None:
+            _limit_override.reset(token)
+
+
+def _describe(path, what: str) -> str:
+    return f"{what} on standard input" if os.fspath(path) == STDIO else f"{what} {os.fspath(path)!r}"
+
+
+def _too_large(path, what: str, limit: int) -> FileFormatError:
+    return FileFormatError(f"{_describe(path, what)} is larger than the input size limit of {_format_size(limit)}; "
+                           f"raise it with --max-input-size or {MAX_INPUT_SIZE_ENV} if this is really a shapediam file")
+
+
+def _format_size(n: int) -> str:
+    for power, unit in ((3, "GiB"), (2, "MiB"), (1, "KiB")):
+        if n >= 1024**power and n % 1024**power == 0:
+            return f"{n // 1024**power} {unit}"
+    return f"{n} bytes"
+
+
+def _read_bounded(stream, limit: int):
+    """At most ``limit + 1`` bytes of ``stream``, in chunks; None when it holds more than ``limit``."""
+    chunks, total = [], 0
+    while True:
+        chunk = stream.read(min(_READ_CHUNK, limit + 1 - total))
+        if not chunk:
+            return b"".join(chunks)
+        if isinstance(chunk, str):  # a text stream standing in for stdin (tests, notebooks)
+            chunk = chunk.encode("utf-8")
+        chunks.append(chunk)
+        total += len(chunk)
+        if total > limit:
+            return None
+
+
+def read_input_bytes(path, what: str = "file", max_size=None) -> bytes:
+    """The bytes of an input file, or of standard input for ``"-"``, refusing more than the limit.
+
+    Never reads more than ``limit + 1`` bytes, so ``/dev/zero`` or an endless
+    pipe is refused at once instead of exhausting memory; a regular file whose
+    size already exceeds the limit is refused without being read.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The file, or ``"-"`` for standard input.
+    what : str
+        What the file is, for messages ("parts file", ...).
+    max_size : int or str, optional
+        Limit in bytes (or a size string, :func:`parse_size`); default
+        :func:`max_input_size`.
+
+    Raises
+    ------
+    FileFormatError
+        Missing, a folder, unreadable, or larger than the limit.
+    """
+    limit = max_input_size() if max_size is None else parse_size(max_size)
+    name = os.fspath(path)
+    if name == STDIO:
+        stream = sys.stdin
+        if stream is None:
+            raise FileFormatError(f"cannot read {what} from standard input: it is closed")
+        try:
+            data = _read_bounded(getattr(stream, "buffer", stream), limit)
+        except (OSError, ValueError) as exc:
+            raise FileFormatError(f"cannot read {what} from standard input: {getattr(exc, 'strerror', None) or exc}") from None
+    else:
+        try:
+            with open(name, "rb") as fh:
+                st = os.fstat(fh.fileno())
+                if stat.S_ISREG(st.st_mode) and st.st_size > limit:
+                    raise _too_large(path, what, limit)
+                data = _read_bounded(fh, limit)
+        except FileNotFoundError:
+            raise FileFormatError(f"{what} {name!r} does not exist") from None
+        except IsADirectoryError:
+            raise FileFormatError(f"{what} {name!r} is a directory") from None
+        except OSError as exc:
+            raise FileFormatError(f"cannot read {what} {name!r}: {exc.strerror or exc}") from None
+    if data is None:
+        raise _too_large(path, what, limit)
+    return data
+
+
+def read_json(path, what: str = "file", max_size=None):
+    """Parse a JSON file (``"-"``: standard input), turning every failure into FileFormatError.
+
+    The input is bounded by :func:`read_input_bytes` and must be UTF-8.
+    """
+    data = read_input_bytes(path, what, max_size)
+    desc = _describe(path, what)
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise FileFormatError(f"{desc} is not UTF-8 text (byte 0x{data[exc.start]:02x} at offset {exc.start}); "
+                              "shapediam files are JSON in UTF-8") from None
     try:
         return json.loads(text, parse_constant=_reject_constant)
     except json.JSONDecodeError as exc:
-        raise FileFormatError(f"{what} {str(p)!r} is not valid JSON: {exc.msg} at line {exc.lineno} column {exc.colno}") from None
+        raise FileFormatError(f"{desc} is not valid JSON: {exc.msg} at line {exc.lineno} column {exc.colno}") from None
     except RecursionError:
         # json's parser recurses once per nesting level; no shapediam file nests deeper than a few levels.
-        raise FileFormatError(f"{what} {str(p)!r} is nested too deeply to be a shapediam file") from None
+        raise FileFormatError(f"{desc} is nested too deeply to be a shapediam file") from None
     except ValueError as exc:
-        raise FileFormatError(f"{what} {str(p)!r}: {exc}") from None
+        raise FileFormatError(f"{desc}: {exc}") from None
 
 
 def _reject_constant(name):
@@ -59,29 +222,42 @@ def _reject_constant(name):
 
 
 def parse_parts(data, source: str = "parts file") -> list[Part]:
-    """Validate the ``{"parts": [{"name", "vertices"}, ...]}`` structure."""
-    if not isinstance(data, dict) or "parts" not in data:
-        raise FileFormatError(f"{source}: expected an object with a 'parts' list")
-    items = data["parts"]
-    if not isinstance(items, list) or not items:
-        raise FileFormatError(f"{source}: 'parts' must be a non-empty list")
+    """Check a parsed parts file and build its named polygons.
+
+    The structure is checked against the shipped schema
+    (``shapediam/schemas/parts.json``, documented in ``docs/formats.md``):
+    missing and unknown keys are errors naming them. Then names must be
+    distinct and each vertex list must describe a part.
+
+    Parameters
+    ----------
+    data : object
+        The parsed JSON, ``{"parts": [{"name": str, "vertices": (n, 2) list}, ...]}``.
+    source : str
+        How messages name the file, e.g. ``"parts file 'x.json'"``.
+
+    Raises
+    ------
+    FileFormatError
+        The structure does not follow the format, or a name repeats.
+    GeometryError
+        A vertex list is no part (too few points, non-finite, degenerate).
+    """
+    from .schemas import check
+
+    check("parts", data, source)
     parts, seen = [], set()
-    for i, item in enumerate(items):
-        if not isinstance(item, dict):
-            raise FileFormatError(f"{source}: part {i} is not an object")
-        name = item.get("name")
-        if not isinstance(name, str) or not name.strip():
-            raise FileFormatError(f"{source}: part {i} needs a non-empty string 'name'")
+    for i, item in enumerate(data["parts"]):
+        name = item["name"]
         if name in seen:
             raise FileFormatError(f"{source}: part name {name!r} appears twice")
         seen.add(name)
-        verts = item.get("vertices")
-        if not isinstance(verts, list) or not all(
-            isinstance(v, list) and len(v) == 2 and all(_is_number(c) for c in v) for v in verts
-        ):
-            raise FileFormatError(f"{source}: part {name!r}: 'vertices' must be a list of [x, y] numbers")
+        if "bulges" in item:
+            # Reserved for arc edges; straight edges would silently be wrong.
+            raise FileFormatError(f"{source}: part {i} ({name!r}): 'bulges' (arc edges) are not supported "
+                                  "by this version of shapediam")
         try:
-            parts.append(Part(name, Polygon(verts)))
+            parts.append(Part(name, Polygon(item["vertices"])))
         except GeometryError as exc:
             raise type(exc)(f"{source}: part {name!r}: {exc}") from None
     return parts
@@ -92,7 +268,7 @@ def _is_number(x) -> bool:
 
 
 def read_parts(path) -> list[Part]:
-    """Read a parts file (spec.md) into named polygons."""
+    """Read a parts file (``docs/formats.md``, "Parts file") into named polygons."""
     return parse_parts(read_json(path, "parts file"), f"parts file {str(path)!r}")
 
 
@@ -117,10 +293,94 @@ def _current_umask() -> int:
 
 
 _UMASK = _current_umask()
+# mkstemp's temporary name is "." + stem + "." + 8 random characters + ".tmp".
+_TMP_OVERHEAD = 1 + 1 + 8 + len(".tmp")
+
+
+def _silence_stdout() -> None:
+    """Point the real standard output at the null device so Python's exit flush cannot fail a second time."""
+    if sys.stdout is None or sys.stdout is not sys.__stdout__:
+        return  # a replaced stream (a test's capture, a notebook) is not ours to redirect
+    try:
+        null = os.open(os.devnull, os.O_WRONLY)
+        try:
+            os.dup2(null, sys.stdout.fileno())
+        finally:
+            os.close(null)
+    except (OSError, ValueError, AttributeError):
+        pass
+
+
+def write_stdout(data) -> None:
+    """Write ``data`` (str, or bytes) to standard output and flush it, one OutputError for every way that fails.
+
+    A closed standard output (``>&-``), a reader that went away (EPIPE) or a
+    full device (ENOSPC) each become :class:`~shapediam.errors.OutputError`;
+    standard output is then silenced so the interpreter's exit adds nothing.
+    """
+    stream = sys.stdout
+    if stream is None:
+        raise OutputError("cannot write to standard output: it is closed")
+    try:
+        if isinstance(data, (bytes, bytearray)):
+            raw = getattr(stream, "buffer", None)
+            if raw is None:
+                stream.write(bytes(data).decode("utf-8"))
+            else:
+                stream.flush()  # text written before stays in front of these bytes
+                raw.write(data)
+                raw.flush()
+        else:
+            stream.write(data)
+        stream.flush()
+    except (OSError, ValueError) as exc:  # ValueError: the stream object itself was closed
+        _silence_stdout()
+        raise OutputError(f"cannot write to standard output: {getattr(exc, 'strerror', None) or exc}") from None
+
+
+def _name_max(folder) -> int:
+    try:
+        return int(os.pathconf(folder, "PC_NAME_MAX"))
+    except (OSError, ValueError, AttributeError):
+        return 255
+
+
+def _check_name_length(p: Path, shown: str) -> int:
+    """The folder's file-name limit; OutputError when ``p``'s own name is longer."""
+    name_max = _name_max(p.parent)
+    length = len(os.fsencode(p.name))
+    if length > name_max:
+        raise OutputError(f"cannot write {shown!r}: the file name is {length} bytes long, "
+                          f"more than the {name_max} this file system allows")
+    return name_max
+
+
+def _temp_prefix(name: str, name_max: int) -> str:
+    """``"." + name + "."``, with ``name`` cut (on a character boundary) so the temporary name fits."""
+    keep = max(0, name_max - _TMP_OVERHEAD)
+    stem = os.fsencode(name)[:keep].decode("utf-8", "ignore")
+    return f".{stem}."
+
+
+def _write_all(fd: int, data: bytes) -> None:
+    view = memoryview(data)
+    while view:
+        view = view[os.write(fd, view):]
 
 
 def write_bytes_atomic(path, data: bytes, make_parents: bool = False) -> None:
-    """Write ``data`` to ``path`` through a temporary file and a rename.
+    """Write ``data`` to ``path`` without ever destroying what ``path`` is.
+
+    - ``"-"``: standard output (:func:`write_stdout`).
+    - A regular file, or a new name: a temporary file in the same folder, then
+      a rename, so a failure or an interrupt leaves the old file (or no file)
+      and no temporary. An existing file keeps its permission bits and, where
+      the OS allows, its owner and group; a new one gets the mode ``open()``
+      would give it.
+    - A symbolic link is followed: its target is what gets replaced (or
+      written through), the link stays a link.
+    - Anything else (a device such as ``/dev/null``, a FIFO) is opened and
+      written through, never replaced.
 
     The folder must exist unless ``make_parents`` (the figure writers use
     it); a user's ``-o`` into a missing folder is an error, not a new folder.
@@ -128,35 +388,88 @@ def write_bytes_atomic(path, data: bytes, make_parents: bool = False) -> None:
     Raises
     ------
     OutputError
-        The folder is missing, the path is a folder, or the OS refuses.
+        The folder is missing, the path is a folder, the name is longer than
+        the file system allows, or the OS refuses (ENOSPC, EPIPE, EACCES, ...).
     """
+    if os.fspath(path) == STDIO:
+        write_stdout(data)
+        return
+    shown = os.fspath(path)
     p = Path(path)
     if make_parents:
         p.parent.mkdir(parents=True, exist_ok=True)
-    elif not p.parent.is_dir():
-        raise OutputError(f"cannot write {str(p)!r}: folder {str(p.parent)!r} does not exist")
-    if p.is_dir():
-        raise OutputError(f"cannot write {str(p)!r}: it is a folder")
+    if p.parent.is_dir():
+        _check_name_length(p, shown)
     try:
-        fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=p.parent)
+        is_link = stat.S_ISLNK(os.lstat(p).st_mode)
+    except FileNotFoundError:
+        is_link = False
     except OSError as exc:
-        raise OutputError(f"cannot write {str(p)!r}: {exc.strerror or exc}") from None
+        raise OutputError(f"cannot write {shown!r}: {exc.strerror or exc}") from None
+    target = Path(os.path.realpath(p)) if is_link else p
     try:
-        # mkstemp makes the file 0600; give it the mode a plain open() would.
-        os.fchmod(fd, 0o666 & ~_UMASK)
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, p)
-    except BaseException as exc:
+        st = os.stat(target)
+    except FileNotFoundError:
+        st = None
+    except OSError as exc:
+        raise OutputError(f"cannot write {shown!r}: {exc.strerror or exc}") from None
+    if st is not None and stat.S_ISDIR(st.st_mode):
+        raise OutputError(f"cannot write {shown!r}: it is a folder")
+    if st is not None and not stat.S_ISREG(st.st_mode):
+        _write_through(target, data, shown)
+        return
+    folder = target.parent
+    if not folder.is_dir():
+        raise OutputError(f"cannot write {shown!r}: folder {str(folder)!r} does not exist")
+    name_max = _check_name_length(target, shown)
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=_temp_prefix(target.name, name_max), suffix=".tmp", dir=folder)
+    except OSError as exc:
+        raise OutputError(f"cannot write {shown!r}: {exc.strerror or exc}") from None
+    try:
+        if st is not None:
+            _copy_owner(fd, st)
+        # mkstemp makes the file 0600: keep the replaced file's mode, or give a new one what open() would.
+        os.fchmod(fd, stat.S_IMODE(st.st_mode) if st is not None else 0o666 & ~_UMASK)
+        _write_all(fd, data)
+        os.fsync(fd)
+        closing, fd = fd, -1
+        os.close(closing)
+        os.replace(tmp, target)
+    except BaseException as exc:  # KeyboardInterrupt (SIGINT, SIGTERM in the command) included
+        if fd >= 0:
+            os.close(fd)
         try:
             os.unlink(tmp)
         except FileNotFoundError:
             pass
         if isinstance(exc, OSError):
-            raise OutputError(f"cannot write {str(p)!r}: {exc.strerror or exc}") from None
+            raise OutputError(f"cannot write {shown!r}: {exc.strerror or exc}") from None
         raise
+
+
+def _copy_owner(fd: int, st: os.stat_result) -> None:
+    """Give the temporary file the replaced file's owner and group, as far as we are allowed."""
+    for uid, gid in ((st.st_uid, st.st_gid), (-1, st.st_gid)):
+        try:
+            os.fchown(fd, uid, gid)
+            return
+        except OSError:
+            continue
+
+
+def _write_through(target, data: bytes, shown: str) -> None:
+    """Open a device or FIFO for writing and write into it; nothing is created or replaced."""
+    try:
+        fd = os.open(target, os.O_WRONLY | getattr(os, "O_CLOEXEC", 0))
+    except OSError as exc:
+        raise OutputError(f"cannot write {shown!r}: {exc.strerror or exc}") from None
+    try:
+        _write_all(fd, data)
+    except OSError as exc:
+        raise OutputError(f"cannot write {shown!r}: {exc.strerror or exc}") from None
+    finally:
+        os.close(fd)
 
 
 def write_json_atomic(path, obj, indent: int | None = 2, make_parents: bool = False) -> None:

@@ -38,7 +38,6 @@ from __future__ import annotations
 import math
 import os
 import sys
-import time
 import warnings
 from contextlib import contextmanager
 from dataclasses import dataclass, field
@@ -46,8 +45,9 @@ from fractions import Fraction
 
 import numpy as np
 
+from .budget import Budget, as_budget
 from .diameter import DiameterFunction, diameter_function
-from .errors import GeometryError, InvalidInputError, SolverError
+from .errors import GeometryError, InvalidInputError, SolverError, TimeLimitError
 from .polygon import Polygon
 from .segments import Segments, are_parallel, arrange, closes, is_convex_arrangement, match_orientations
 from .tolerance import ANGLE_TOL, REL_TOL
@@ -70,12 +70,14 @@ __all__ = [
 ]
 
 METHODS = ("brute", "mitm", "milp")
+# Parts with a coordinate above 2^1000 (~1e301) are solved at unit size (see minimal_polygons).
+_LARGE_PART = math.ldexp(1.0, 1000)
 _INT64_SAFE = 2**62
 _MITM_MAX_HALF = 24  # 2^24 sums per half is ~400 MB of int64 pairs
 
 
-class SolverTimeout(SolverError):
-    """The time limit passed before the method could decide."""
+class SolverTimeout(SolverError, TimeLimitError):
+    """The time limit passed before the method could decide (a :class:`~shapediam.errors.TimeLimitError`)."""
 
 
 @dataclass(frozen=True)
@@ -199,9 +201,8 @@ def _index_to_signs(idx: int, m: int) -> list:
 
 
 # -- brute force -------------------------------------------------------------------------
-def _brute(seg: Segments, all_solutions: bool, time_limit: float | None) -> MinimalResult:
+def _brute(seg: Segments, all_solutions: bool, bud: Budget) -> MinimalResult:
     n = seg.n
-    t0 = time.perf_counter()
     sols = []
     if n == 1:
         return MinimalResult(False, (), "brute", True)
@@ -212,14 +213,14 @@ def _brute(seg: Segments, all_solutions: bool, time_limit: float | None) -> Mini
     if arr is None and seg.exact:
         # Numbers too large for int64: plain Python ints, one choice at a time.
         for bits in range(2**rest):
-            if time_limit is not None and (bits & 0xFFF) == 0 and time.perf_counter() - t0 > time_limit:
-                raise SolverTimeout(f"brute force passed its {time_limit} s limit")
+            if (bits & 0xFFF) == 0:
+                bud.tick(bits, 2**rest, "brute force (sign choices)")
             s = _signs_from_bits(bits, n)
             if closes(seg, s):
                 sols.append(s)
                 if not all_solutions:
                     break
-        return _finish(seg, sols, all_solutions, "brute", True)
+        return _finish(seg, sols, all_solutions, "brute", True, bud=bud)
     vec = arr if arr is not None else seg.normalized
     tol = seg.normalized_closure_tol
     low_sums = _subset_sums(vec[1:1 + low]) + vec[0]
@@ -239,19 +240,21 @@ def _brute(seg: Segments, all_solutions: bool, time_limit: float | None) -> Mini
             hit = np.flatnonzero((tot[:, 0] == 0) & (tot[:, 1] == 0))
         else:
             hit = np.flatnonzero(np.hypot(tot[:, 0], tot[:, 1]) <= tol)
-        for i in hit:
+        for j, i in enumerate(hit):
+            if (j & 0xFF) == 0:
+                bud.tick(h, 2**high, "brute force (blocks of sign choices)")
             s = (1,) + tuple(_index_to_signs(int(i), low)) + tuple(_index_to_signs(h, high))
             if _check(seg, s):
                 sols.append(s)
                 if not all_solutions:
-                    return _finish(seg, sols, all_solutions, "brute", True)
-        if time_limit is not None and (h & 0x3F) == 0 and time.perf_counter() - t0 > time_limit:
-            raise SolverTimeout(f"brute force passed its {time_limit} s limit")
-    return _finish(seg, sols, all_solutions, "brute", True)
+                    return _finish(seg, sols, all_solutions, "brute", True, bud=bud)
+        if (h & 0x3F) == 0:
+            bud.tick(h, 2**high, "brute force (blocks of sign choices)")
+    return _finish(seg, sols, all_solutions, "brute", True, bud=bud)
 
 
 # -- meet in the middle ------------------------------------------------------------------
-def _mitm(seg: Segments, all_solutions: bool, time_limit: float | None) -> MinimalResult:
+def _mitm(seg: Segments, all_solutions: bool, bud: Budget) -> MinimalResult:
     n = seg.n
     if n == 1:
         return MinimalResult(False, (), "mitm", True)
@@ -261,7 +264,11 @@ def _mitm(seg: Segments, all_solutions: bool, time_limit: float | None) -> Minim
         raise SolverTimeout(f"meet in the middle needs 2^{m2} sums per half: beyond the memory limit")
     arr = _as_int_array(seg)
     if seg.exact and arr is None:
-        return _mitm_python(seg, m1, all_solutions)
+        return _mitm_python(seg, m1, all_solutions, bud)
+    # both halves' (2^m, 2) sums, their keys and sorted copies: five 8-byte
+    # words per sum (measured 0.7-1.03 times this peak at n = 36, 40)
+    bud.reserve(40 * (2 ** (m1 - 1) + 2**m2), f"meet in the middle's tables of 2^{m1 - 1} and 2^{m2} sums")
+    bud.tick(None, None, "meet in the middle (building the half sums)")
     vec = arr if arr is not None else seg.normalized  # unit-sized floats: no overflow in the sums
     A = _subset_sums(vec[1:m1]) + vec[0]  # (2^(m1-1), 2)
     B = -_subset_sums(vec[m1:])  # need A == B
@@ -273,7 +280,7 @@ def _mitm(seg: Segments, all_solutions: bool, time_limit: float | None) -> Minim
             ka = (A[:, 0] - lo[0]) * span[1] + (A[:, 1] - lo[1])
             kb = (B[:, 0] - lo[0]) * span[1] + (B[:, 1] - lo[1])
         else:
-            return _mitm_python(seg, m1, all_solutions)
+            return _mitm_python(seg, m1, all_solutions, bud)
         # Sorting the bare keys is several times faster than argsort; the few
         # common keys are then located by a linear scan each.
         kas, kbs = np.sort(ka), np.sort(kb)
@@ -289,8 +296,10 @@ def _mitm(seg: Segments, all_solutions: bool, time_limit: float | None) -> Minim
             la = np.searchsorted(ka[oa], common, side="left")
             ra = np.searchsorted(ka[oa], common, side="right")
             groups = [(oa[la[g]:ra[g]], ob[left[g]:right[g]]) for g in range(len(common))]
+        bud.tick(None, None, "meet in the middle (matching the halves)")
         for I, J in groups:
             for i in I:
+                bud.tick(len(pairs), None, "meet in the middle (matching pairs)")
                 for j in J:
                     pairs.append((int(i), int(j)))
                     if not all_solutions:
@@ -308,6 +317,7 @@ def _mitm(seg: Segments, all_solutions: bool, time_limit: float | None) -> Minim
         left = np.searchsorted(pbs, pa - 2 * tol, side="left")
         right = np.searchsorted(pbs, pa + 2 * tol, side="right")
         for i in np.flatnonzero(right > left):
+            bud.tick(len(pairs), None, "meet in the middle (matching pairs)")
             for j in ob[left[i]:right[i]]:
                 if np.hypot(*(A[i] - B[j])) <= tol:
                     pairs.append((int(i), int(j)))
@@ -316,43 +326,55 @@ def _mitm(seg: Segments, all_solutions: bool, time_limit: float | None) -> Minim
             if pairs and not all_solutions:
                 break
     sols = []
-    for i, j in pairs:
+    for k, (i, j) in enumerate(pairs):
+        if (k & 0x3F) == 0:
+            bud.tick(k, len(pairs), "meet in the middle (checking solutions)")
         s = (1,) + tuple(_index_to_signs(i, m1 - 1)) + tuple(_index_to_signs(j, m2))
         if _check(seg, s):
             sols.append(s)
             if not all_solutions:
                 break
-    return _finish(seg, sols, all_solutions, "mitm", True)
+    return _finish(seg, sols, all_solutions, "mitm", True, bud=bud)
 
 
-def _mitm_python(seg: Segments, m1: int, all_solutions: bool) -> MinimalResult:
+def _mitm_python(seg: Segments, m1: int, all_solutions: bool, bud: Budget) -> MinimalResult:
     v = seg.vectors
     n = seg.n
+    # Python ints too large for int64: each sum is a tuple of two big ints and
+    # a tuple of signs, a few hundred bytes; the second half is kept in a dict.
+    bud.reserve(400 * 2 ** (n - m1) + 400 * 2 ** (m1 - 1),
+                f"meet in the middle in exact integers (2^{m1 - 1} and 2^{n - m1} sums)")
 
     def sums(rows):
         out = [((0, 0), ())]
         for r in rows:
+            bud.tick(len(out), None, "meet in the middle in exact integers (half sums)")
             out = [((x - r[0], y - r[1]), s + (-1,)) for (x, y), s in out] + \
                   [((x + r[0], y + r[1]), s + (1,)) for (x, y), s in out]
         return out
 
     table: dict = {}
-    for (x, y), s in sums(v[m1:]):
+    for k, ((x, y), s) in enumerate(sums(v[m1:])):
+        if (k & 0xFFF) == 0:
+            bud.tick(k, None, "meet in the middle in exact integers (hashing)")
         table.setdefault((-x, -y), []).append(s)
     sols = []
-    for (x, y), s in sums(v[1:m1]):
+    for k, ((x, y), s) in enumerate(sums(v[1:m1])):
+        if (k & 0xFFF) == 0:
+            bud.tick(k, 2 ** (m1 - 1), "meet in the middle in exact integers (matching)")
         key = (x + v[0][0], y + v[0][1])
         for s2 in table.get(key, ()):
             cand = (1,) + s + s2
             if _check(seg, cand):
                 sols.append(cand)
                 if not all_solutions:
-                    return _finish(seg, sols, all_solutions, "mitm", True)
-    return _finish(seg, sols, all_solutions, "mitm", True)
+                    return _finish(seg, sols, all_solutions, "mitm", True, bud=bud)
+            bud.tick(len(sols), None, "meet in the middle in exact integers (solutions)")
+    return _finish(seg, sols, all_solutions, "mitm", True, bud=bud)
 
 
 # -- mixed-integer program -----------------------------------------------------------------
-def _milp(seg: Segments, all_solutions: bool, time_limit: float | None, max_rejections: int = 50) -> MinimalResult:
+def _milp(seg: Segments, all_solutions: bool, bud: Budget, max_rejections: int = 50) -> MinimalResult:
     import cvxpy as cp
 
     n = seg.n
@@ -370,14 +392,12 @@ def _milp(seg: Segments, all_solutions: bool, time_limit: float | None, max_reje
     cuts = []
     sols: list = []
     rejected = 0
-    t0 = time.perf_counter()
     opts = {}
     while True:
-        if time_limit is not None:
-            left = time_limit - (time.perf_counter() - t0)
-            if left <= 0:
-                raise SolverTimeout(f"MILP passed its {time_limit} s limit")
-            opts = {"time_limit": float(left)}
+        bud.tick(len(sols), None, "MILP (solutions found)")
+        left = bud.remaining()
+        if left is not None:
+            opts = {"time_limit": max(float(left), 0.01)}
         prob = cp.Problem(cp.Minimize(0), cons + cuts)
         try:
             with _quiet_stdout(), warnings.catch_warnings():
@@ -390,8 +410,9 @@ def _milp(seg: Segments, all_solutions: bool, time_limit: float | None, max_reje
         if status in ("infeasible", "infeasible_inaccurate"):
             break
         if status not in ("optimal", "optimal_inaccurate") or z.value is None:
-            if time_limit is not None and time.perf_counter() - t0 >= time_limit * 0.98:
-                raise SolverTimeout(f"MILP passed its {time_limit} s limit")
+            left = bud.remaining()
+            if left is not None and left <= 0.02 * bud.time_limit:
+                bud._raise("MILP")
             raise SolverError(f"HiGHS returned status {status!r}")
         zv = np.round(z.value).astype(int)
         cand = tuple(int(2 * b - 1) for b in zv)
@@ -409,7 +430,7 @@ def _milp(seg: Segments, all_solutions: bool, time_limit: float | None, max_reje
         cuts.append(sum(1 - z[i] for i in ones) + sum(z[i] for i in zeros) >= 1)
     # a "no" (or the end of an enumeration) is the solver's claim of infeasibility
     certified = bool(sols) and not all_solutions
-    return _finish(seg, sols, all_solutions, "milp", certified, rejected)
+    return _finish(seg, sols, all_solutions, "milp", certified, rejected, bud=bud)
 
 
 @contextmanager
@@ -432,9 +453,11 @@ def _quiet_stdout():
         os.close(saved)
 
 
-def _finish(seg, sols, all_solutions, method, certified, rejected=0) -> MinimalResult:
+def _finish(seg, sols, all_solutions, method, certified, rejected=0, bud: Budget | None = None) -> MinimalResult:
     out = []
-    for s in sols:
+    for k, s in enumerate(sols):
+        if bud is not None and (k & 0x3F) == 0:
+            bud.tick(k, len(sols), f"{method} (checking solutions)")
         if not _check(seg, s):  # the last line of defence: never return unchecked signs
             raise SolverError(f"{method} produced a sign choice that does not close")
         out.append(tuple(s))
@@ -448,7 +471,7 @@ def _finish(seg, sols, all_solutions, method, certified, rejected=0) -> MinimalR
 
 
 def closing_signs(segments: Segments, method: str = "mitm", all_solutions: bool = False,
-                  time_limit: float | None = None) -> MinimalResult:
+                  time_limit: float | None = None, budget: Budget | None = None) -> MinimalResult:
     """Sign choices ``eps`` with ``sum eps_i v_i = 0``, checked.
 
     Parameters
@@ -459,7 +482,13 @@ def closing_signs(segments: Segments, method: str = "mitm", all_solutions: bool 
     all_solutions : bool
         Every closing choice (``eps`` and ``-eps`` both) instead of one.
     time_limit : float, optional
-        Seconds; :class:`SolverTimeout` when passed.
+        Seconds; :class:`SolverTimeout` (a :class:`~shapediam.errors.TimeLimitError`)
+        when passed, on every path (exact big integers and ``all_solutions``
+        included).
+    budget : shapediam.budget.Budget, optional
+        Shared deadline, progress and memory limit; ``time_limit`` shortens it.
+        Meet in the middle is refused before allocating when its tables would
+        pass the memory limit (:class:`~shapediam.errors.ResourceLimitError`).
 
     Returns
     -------
@@ -467,11 +496,17 @@ def closing_signs(segments: Segments, method: str = "mitm", all_solutions: bool 
     """
     if method not in METHODS:
         raise InvalidInputError(f"unknown method {method!r}; choose one of {', '.join(METHODS)}")
-    if method == "brute":
-        return _brute(segments, all_solutions, time_limit)
-    if method == "mitm":
-        return _mitm(segments, all_solutions, time_limit)
-    return _milp(segments, all_solutions, time_limit)
+    bud = as_budget(budget, time_limit, "minimal time limit")
+    try:
+        if method == "brute":
+            return _brute(segments, all_solutions, bud)
+        if method == "mitm":
+            return _mitm(segments, all_solutions, bud)
+        return _milp(segments, all_solutions, bud)
+    except TimeLimitError as exc:
+        if isinstance(exc, SolverTimeout):
+            raise
+        raise SolverTimeout(str(exc), exc.limit, exc.what) from None
 
 
 # -- polygons --------------------------------------------------------------------------------
@@ -505,7 +540,7 @@ class MinimalPolygons:
 
 
 def minimal_polygons(part, all_solutions: bool = False, method: str = "mitm",
-                     time_limit: float | None = None) -> MinimalPolygons:
+                     time_limit: float | None = None, budget: Budget | None = None) -> MinimalPolygons:
     """Minimal polygons with the diameter function of ``part`` (or of ``d``).
 
     Parameters
@@ -515,6 +550,12 @@ def minimal_polygons(part, all_solutions: bool = False, method: str = "mitm",
     all_solutions : bool
         Every minimal polygon up to translation (a polygon and its point
         reflection both listed), else one.
+    method : {"brute", "mitm", "milp"}
+    time_limit : float, optional
+        Seconds for the search and the checks of its polygons;
+        :class:`SolverTimeout` (a :class:`~shapediam.errors.TimeLimitError`) when passed.
+    budget : shapediam.budget.Budget, optional
+        Shared deadline, progress and memory limit; ``time_limit`` shortens it.
 
     Returns
     -------
@@ -522,10 +563,21 @@ def minimal_polygons(part, all_solutions: bool = False, method: str = "mitm",
         ``exists`` and ``polygons`` (each checked with :func:`is_minimal_polygon`
         for float problems; exact sign closure for integer ones).
     """
+    from .checks import choice, flag
+
+    all_solutions = flag("all_solutions", all_solutions)
+    method = choice("method", method, METHODS)
     if isinstance(part, DiameterFunction):
         seg, d = problem_from_diameter(part), part
     else:
         P = part if isinstance(part, Polygon) else Polygon(part)
+        top = float(np.max(np.abs(P.vertices)))
+        if top > _LARGE_PART:
+            # Edge-length sums (the segments t_j, their half sums) of a part near 1e308 overflow:
+            # solve for the part divided by a power of two (exact) and scale the answers back.
+            unit = math.ldexp(1.0, math.frexp(top)[1] - 1)
+            r = minimal_polygons(P.scaled(1.0 / unit), all_solutions, method, time_limit, budget)
+            return MinimalPolygons(r.exists, tuple(q.scaled(unit) for q in r.polygons), r.result)
         seg, d = problem_from_polygon(P), diameter_function(P)
     if seg.n < 3:  # a parallelogram's (Phi, t): two orientations cannot close one-sided
         res = MinimalResult(False, (), method, True)
@@ -538,13 +590,21 @@ def minimal_polygons(part, all_solutions: bool = False, method: str = "mitm",
             # no search ran: say so rather than name the requested method
             res = MinimalResult(True, (own,), "part-itself", True, 0,
                                 {"shortcut": "the part itself", "requested": method})
+    bud = as_budget(budget, time_limit, "minimal time limit")
     if res is None:
-        res = closing_signs(seg, method, all_solutions, time_limit)
-    polys = tuple(polygon_from_signs(seg, s) for s in res.solutions)
-    for q in polys:
-        if not is_minimal_polygon(q, d):
-            raise SolverError("a minimal polygon failed the Theorem 2 check against d")
-    return MinimalPolygons(res.exists, polys, res)
+        res = closing_signs(seg, method, all_solutions, budget=bud)
+    polys = []
+    try:
+        for k, s in enumerate(res.solutions):
+            # --all can list thousands of polygons, each checked in O(n log n)
+            bud.tick(k, len(res.solutions), "checking minimal polygons")
+            q = polygon_from_signs(seg, s)
+            if not is_minimal_polygon(q, d):
+                raise SolverError("a minimal polygon failed the Theorem 2 check against d")
+            polys.append(q)
+    except TimeLimitError as exc:
+        raise SolverTimeout(str(exc), exc.limit, exc.what) from None
+    return MinimalPolygons(res.exists, tuple(polys), res)
 
 
 def _own_signs(seg: Segments, P: Polygon):
@@ -560,17 +620,23 @@ def _own_signs(seg: Segments, P: Polygon):
 
 
 def minimal_from_segments(segments: Segments, method: str = "mitm", all_solutions: bool = False,
-                          time_limit: float | None = None):
+                          time_limit: float | None = None, budget: Budget | None = None):
     """Arrange segments into a convex polygon (CPFS; MPFS when none are parallel).
 
     Returns ``(result, arrangements)``; each arrangement passed
-    :func:`~shapediam.segments.is_convex_arrangement`.
+    :func:`~shapediam.segments.is_convex_arrangement`. ``time_limit`` /
+    ``budget`` as in :func:`minimal_polygons`.
     """
-    res = closing_signs(segments, method, all_solutions, time_limit)
+    bud = as_budget(budget, time_limit, "minimal time limit")
+    res = closing_signs(segments, method, all_solutions, budget=bud)
     if _all_parallel(segments):  # signs may close, but no polygon has positive area
         return MinimalResult(False, (), res.method, True, res.rejected), ()
     arrs = []
-    for s in res.solutions:
+    for k, s in enumerate(res.solutions):
+        try:
+            bud.tick(k, len(res.solutions), "checking arrangements")
+        except TimeLimitError as exc:
+            raise SolverTimeout(str(exc), exc.limit, exc.what) from None
         a = arrange(segments, s)
         if not is_convex_arrangement(segments, a):
             raise SolverError("an arrangement failed the convexity check")

@@ -1,4 +1,4 @@
-"""Grasp plans: the tree of spec.md's plan file, read, written and walked.
+"""Grasp plans: the tree of the plan file (``docs/formats.md``), read, written and walked.
 
 A node is either a grasp (relative gripper rotation ``x`` followed by a
 squeeze and a reading, then the branch whose ``diameter`` is nearest to the
@@ -19,12 +19,15 @@ measured to name the only part there is.
 from __future__ import annotations
 
 import math
+from bisect import bisect_left
 from dataclasses import dataclass, field
+from functools import cached_property
 
 from .errors import FileFormatError
 from .io import read_json, write_json_atomic
 
-__all__ = ["Leaf", "GraspNode", "Plan", "plan_from_json", "plan_to_json", "read_plan", "write_plan", "MAX_GRASP"]
+__all__ = ["Leaf", "GraspNode", "Plan", "plan_from_json", "plan_to_json", "read_plan", "write_plan", "MAX_GRASP",
+           "sigma_equivalent_records"]
 
 # Largest relative rotation a plan file may give (radians). Planners write
 # angles in [0, pi); allowing two full turns accepts any sensible writer
@@ -60,9 +63,21 @@ class GraspNode:
     branches: tuple[tuple[float, "GraspNode | Leaf"], ...]
 
     def choose(self, reading: float):
-        """The child whose diameter is nearest to ``reading`` (first on a tie)."""
-        best = min(range(len(self.branches)), key=lambda i: abs(self.branches[i][0] - reading))
-        return self.branches[best][1]
+        """The child whose diameter is nearest to ``reading`` (first on a tie).
+
+        O(log b) for b branches (the on-line time per grasp of 3.5.1 of Rao &
+        Goldberg): a binary search in the branch diameters, sorted once.
+        """
+        return self.branches[nearest_branch(self._sorted_diameters, reading)][1]
+
+    @cached_property
+    def _sorted_diameters(self) -> tuple[tuple[float, ...], tuple[int, ...]]:
+        """Distinct branch diameters ascending, each with the first branch index holding it."""
+        first: dict[float, int] = {}
+        for i, (dv, _) in enumerate(self.branches):
+            first.setdefault(float(dv), i)
+        keys = sorted(first)
+        return tuple(keys), tuple(first[k] for k in keys)
 
     def to_json(self) -> dict:
         return {"grasp": float(self.grasp),
@@ -70,6 +85,41 @@ class GraspNode:
 
 
 Node = "GraspNode | Leaf"
+
+
+def nearest_branch(sorted_diameters, reading: float) -> int:
+    """Index of the branch nearest to ``reading``, the first one on a tie, by binary search.
+
+    Parameters
+    ----------
+    sorted_diameters : (keys, index)
+        ``keys`` (b,) distinct diameters ascending, ``index`` (b,) the first
+        branch holding each (as built by ``GraspNode._sorted_diameters``).
+    reading : float
+
+    Returns
+    -------
+    int
+        The same branch as a linear scan for the smallest ``abs(d - reading)``
+        taking the first index on ties; about log2(b) comparisons.
+    """
+    keys, index = sorted_diameters
+    j = bisect_left(keys, reading)
+    # abs(d - reading) computed in floats is monotone in d on each side of the
+    # reading, so the nearest is at j - 1 or j; runs of equal rounded distances
+    # are walked so that the tie rule (first index) matches the linear scan.
+    best, best_d = -1, math.inf
+    for start, step in ((j - 1, -1), (j, 1)):
+        i = start
+        if not 0 <= i < len(keys):
+            continue
+        d0 = abs(keys[i] - reading)
+        while 0 <= i < len(keys) and abs(keys[i] - reading) == d0:
+            if d0 < best_d or (d0 == best_d and index[i] < index[best]):
+                best, best_d = i, d0
+            i += step
+    # A NaN reading is nearest to nothing; the linear scan then keeps the first branch.
+    return index[best] if best >= 0 else 0
 
 
 @dataclass(frozen=True)
@@ -95,83 +145,108 @@ class Plan:
         return d
 
 
+def sigma_equivalent_records(witnesses, names, threshold: float) -> list[dict]:
+    """The ``sigma_equivalent`` field every planner writes, in its one form.
+
+    Parameters
+    ----------
+    witnesses : iterable of (str, float, str, float)
+        ``(part_a, phi_a, part_b, phi_b)``: stable orientations of two
+        different parts that the planner's test could not tell apart.
+    names : sequence of str
+        The plan's part names; pairs and witnesses follow their order.
+    threshold : float
+        The diameter difference up to which the planner's test treats two
+        readings as possibly the same (its tolerance, or a multiple of eps).
+
+    Returns
+    -------
+    list of dict
+        One ``{"parts": [a, b], "witnesses": [[phi_a, phi_b], ...],
+        "threshold": t}`` per pair of parts, ``a`` before ``b`` in ``names``,
+        witnesses sorted and distinct (``docs/formats.md``, "plan").
+    """
+    index = {n: i for i, n in enumerate(names)}
+    rows: dict[tuple[int, int], set] = {}
+    for a, pa, b, pb in witnesses:
+        if a == b:
+            continue
+        if index[a] > index[b]:
+            a, pa, b, pb = b, pb, a, pa
+        rows.setdefault((index[a], index[b]), set()).add((float(pa), float(pb)))
+    return [{"parts": [names[i], names[j]], "witnesses": [list(w) for w in sorted(ws)], "threshold": float(threshold)}
+            for (i, j), ws in sorted(rows.items())]
+
+
 def depth(node) -> int:
     if isinstance(node, Leaf):
         return 0
     return 1 + max(depth(n) for _, n in node.branches)
 
 
-def _number(x, where: str) -> float:
+def _number(x, where: str, source: str = "plan file") -> float:
     if isinstance(x, bool) or not isinstance(x, (int, float)) or not math.isfinite(x):
-        raise FileFormatError(f"plan file: {where} must be a finite number, got {x!r}")
+        raise FileFormatError(f"{source}: {where} must be a finite number, got {x!r}")
     return float(x)
 
 
-def _node_from_json(obj, names: set[str], where: str, intern: dict | None = None):
-    node = _node_from_json_raw(obj, names, where, {} if intern is None else intern)
-    return node
+def _node_from_json(obj, names: set[str], where: str, intern: dict | None = None, source: str = "plan file"):
+    return _node_from_json_raw(obj, names, where, {} if intern is None else intern, source)
 
 
-def _node_from_json_raw(obj, names: set[str], where: str, intern: dict):
-    if not isinstance(obj, dict):
-        raise FileFormatError(f"plan file: {where} is not an object")
-    if "leaf" in obj and "grasp" in obj:
-        raise FileFormatError(f"plan file: {where} has both 'leaf' and 'grasp'")
+def _node_from_json_raw(obj, names: set[str], where: str, intern: dict, source: str):
+    # The schema has checked the structure; what is left needs the part names.
     if "leaf" in obj:
         leaf = obj["leaf"]
-        if not isinstance(leaf, list) or not leaf or not all(isinstance(s, str) for s in leaf):
-            raise FileFormatError(f"plan file: {where}.leaf must be a non-empty list of part names")
         unknown = [s for s in leaf if s not in names]
         if unknown:
-            raise FileFormatError(f"plan file: {where}.leaf names unknown part(s) {unknown}")
+            raise FileFormatError(f"{source}: {where}.leaf names unknown part(s) {unknown}")
         if len(set(leaf)) != len(leaf):
-            raise FileFormatError(f"plan file: {where}.leaf repeats a part name: {leaf}")
+            raise FileFormatError(f"{source}: {where}.leaf repeats a part name: {leaf}")
         ori = obj.get("orientations")
         if ori is not None:
-            if not isinstance(ori, list) or not all(isinstance(o, dict) and "part" in o and "phi" in o for o in ori):
-                raise FileFormatError(f"plan file: {where}.orientations must be a list of {{part, phi}}")
             stray = [o["part"] for o in ori if o["part"] not in leaf]
             if stray:
-                raise FileFormatError(f"plan file: {where}.orientations name part(s) not in the leaf: {stray}")
-            ori = tuple((str(o["part"]), _number(o["phi"], f"{where}.orientations.phi")) for o in ori)
+                raise FileFormatError(f"{source}: {where}.orientations name part(s) not in the leaf: {stray}")
+            ori = tuple((str(o["part"]), _number(o["phi"], f"{where}.orientations.phi", source)) for o in ori)
         node = Leaf(tuple(leaf), ori)
         return intern.setdefault(node, node)
-    if "grasp" in obj:
-        x = _number(obj["grasp"], f"{where}.grasp")
-        if abs(x) > MAX_GRASP:
-            raise FileFormatError(f"plan file: {where}.grasp must be a relative rotation with |x| <= 4 pi, got {x!r}")
-        br = obj.get("branches")
-        if not isinstance(br, list) or not br:
-            raise FileFormatError(f"plan file: {where}.branches must be a non-empty list")
-        out = []
-        for i, b in enumerate(br):
-            if not isinstance(b, dict) or "diameter" not in b or "node" not in b:
-                raise FileFormatError(f"plan file: {where}.branches[{i}] needs 'diameter' and 'node'")
-            out.append((_number(b["diameter"], f"{where}.branches[{i}].diameter"),
-                        _node_from_json_raw(b["node"], names, f"{where}.branches[{i}].node", intern)))
-        # Equal subtrees become one object (a plan file repeats a subtree under
-        # every branch diameter that leads to it), so walks can share them.
-        node = GraspNode(x, tuple(out))
-        return intern.setdefault(node, node)
-    raise FileFormatError(f"plan file: {where} is neither a grasp nor a leaf")
+    x = _number(obj["grasp"], f"{where}.grasp", source)
+    if abs(x) > MAX_GRASP:
+        raise FileFormatError(f"{source}: {where}.grasp must be a relative rotation with |x| <= 4 pi, got {x!r}")
+    out = []
+    for i, b in enumerate(obj["branches"]):
+        out.append((_number(b["diameter"], f"{where}.branches[{i}].diameter", source),
+                    _node_from_json_raw(b["node"], names, f"{where}.branches[{i}].node", intern, source)))
+    # Equal subtrees become one object (a plan file repeats a subtree under
+    # every branch diameter that leads to it), so walks can share them.
+    node = GraspNode(x, tuple(out))
+    return intern.setdefault(node, node)
 
 
-def plan_from_json(obj) -> Plan:
-    """Validate and convert a parsed plan file."""
-    if not isinstance(obj, dict):
-        raise FileFormatError("plan file: expected an object")
-    for key in ("eps", "parts", "root"):
-        if key not in obj:
-            raise FileFormatError(f"plan file: missing '{key}'")
-    eps = _number(obj["eps"], "eps")
-    if eps <= 0:
-        raise FileFormatError(f"plan file: eps must be > 0, got {eps}")
+def plan_from_json(obj, source: str = "plan file") -> Plan:
+    """Check a parsed plan file and build the :class:`Plan`.
+
+    The structure is checked against the shipped schema
+    (``shapediam/schemas/plan.json``, documented in ``docs/formats.md``):
+    a node is a grasp ``{"grasp", "branches"}`` or a leaf ``{"leaf"[,
+    "orientations"]}``, and missing or unknown keys of a node are errors
+    naming them. Top-level keys besides ``eps``, ``planner``, ``parts``,
+    ``root`` and ``length`` are the planner's extras, kept in
+    :attr:`Plan.extras`.
+
+    Raises
+    ------
+    FileFormatError
+        The structure does not follow the format; a leaf names an unknown
+        part or repeats one; a number is not finite; ``|grasp| > 4 pi``.
+    """
+    from .schemas import check
+
+    check("plan", obj, source)
+    eps = _number(obj["eps"], "eps", source)
     parts = obj["parts"]
-    if not isinstance(parts, list) or not parts or not all(isinstance(p, str) and p for p in parts):
-        raise FileFormatError("plan file: 'parts' must be a non-empty list of names")
-    if len(set(parts)) != len(parts):
-        raise FileFormatError("plan file: 'parts' has a repeated name")
-    root = _node_from_json(obj["root"], set(parts), "root")
+    root = _node_from_json(obj["root"], set(parts), "root", source=source)
     extras = {k: v for k, v in obj.items() if k not in ("eps", "planner", "parts", "root", "length")}
     return Plan(eps, str(obj.get("planner", "")), tuple(parts), root, extras)
 
@@ -181,7 +256,8 @@ def plan_to_json(plan: Plan) -> dict:
 
 
 def read_plan(path) -> Plan:
-    return plan_from_json(read_json(path, "plan file"))
+    """Read a plan file (``docs/formats.md``, "Plan file")."""
+    return plan_from_json(read_json(path, "plan file"), f"plan file {str(path)!r}")
 
 
 def write_plan(path, plan: Plan) -> None:

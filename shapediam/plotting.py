@@ -7,14 +7,22 @@ regenerating a figure gives a byte-identical file on the same pinned stack.
 Environment
 -----------
 SHAPEDIAM_FIGURES_DIR
-    Where :func:`save_figure` and :func:`save_table` write (default
-    ``figures`` below the current directory). Set by the notebook runner.
+    Where :func:`save_figure` and :func:`save_table` write. Default: the
+    ``figures/`` folder of the checkout the package runs from, wherever the
+    notebook runs (Jupyter starts kernels in ``notebooks/``); ``figures``
+    below the current directory when the package is installed without a
+    checkout. Set by the notebook runner.
 SHAPEDIAM_FAST
     ``1`` for the fast mode the test suite uses: notebooks shrink their
     sweeps (see :func:`fast_mode`), and may skip expensive parts.
 SHAPEDIAM_MANIFEST
     A file to which every saved path is appended (used by the runner to list
     what each notebook wrote).
+
+Backend: this module leaves the matplotlib backend alone, so that a notebook
+opened in Jupyter shows its figures inline; the runner sets ``MPLBACKEND=Agg``
+for its kernels, and a script on a machine without a display gets Agg from
+matplotlib itself.
 """
 
 from __future__ import annotations
@@ -25,12 +33,10 @@ from contextlib import contextmanager
 from pathlib import Path
 
 import matplotlib
+import matplotlib.pyplot as plt
+from matplotlib.backends import BackendFilter, backend_registry
 
-matplotlib.use("Agg")
-
-import matplotlib.pyplot as plt  # noqa: E402
-
-from .io import dumps, write_bytes_atomic  # noqa: E402
+from .io import dumps, write_bytes_atomic
 
 __all__ = [
     "STYLE",
@@ -74,8 +80,19 @@ def fast_mode() -> bool:
     return os.environ.get("SHAPEDIAM_FAST", "0") not in ("", "0", "false", "no")
 
 
+# Backends that never display a figure: there save_figure closes it to free memory.
+_NON_INTERACTIVE = frozenset(backend_registry.list_builtin(BackendFilter.NON_INTERACTIVE))
+
+
 def figures_dir() -> Path:
-    return Path(os.environ.get("SHAPEDIAM_FIGURES_DIR", "figures"))
+    """Where figures and tables are saved (see the module docstring)."""
+    env = os.environ.get("SHAPEDIAM_FIGURES_DIR")
+    if env:
+        return Path(env)
+    from .repro import checkout_root
+
+    root = checkout_root()
+    return root / "figures" if root is not None else Path("figures")
 
 
 @contextmanager
@@ -99,12 +116,18 @@ def _record(path: Path) -> None:
 
 
 def save_figure(fig, name: str, fmt: str = "png") -> Path:
-    """Save ``fig`` as ``<figures_dir>/<name>.<fmt>`` deterministically and close it."""
+    """Save ``fig`` as ``<figures_dir>/<name>.<fmt>`` deterministically.
+
+    Under a backend that never displays (Agg, as the runner uses) the figure
+    is closed; under Jupyter's inline backend or a GUI it stays open so that
+    it is shown (Jupyter closes it after showing it).
+    """
     path = figures_dir() / f"{name}.{fmt}"
     buf = io.BytesIO()
     with plt.rc_context(STYLE):
         fig.savefig(buf, format=fmt, dpi=DPI, metadata=_METADATA.get(fmt), bbox_inches="tight", pad_inches=0.05)
-    plt.close(fig)
+    if matplotlib.get_backend().lower() in _NON_INTERACTIVE:
+        plt.close(fig)
     write_bytes_atomic(path, buf.getvalue(), make_parents=True)
     _record(path)
     return path

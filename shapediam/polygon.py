@@ -3,7 +3,7 @@
 A part is a planar point set; only its convex hull matters to a parallel-jaw
 gripper (Rao & Goldberg, Section 1.2) and to a light-beam probe of its outline
 (Canny & Paulos, Section 4), so :class:`Polygon` always stores the hull:
-counter-clockwise, without repeated or collinear vertices (spec.md).
+counter-clockwise, without repeated or collinear vertices (docs/formats.md).
 """
 
 from __future__ import annotations
@@ -107,6 +107,13 @@ def _strictly_convex_ccw_local(loc: np.ndarray) -> bool:
     if not np.all(_turn_ok(turn)):
         return False
     return bool(round(float(turn.sum()) / (2 * math.pi)) == 1)
+
+
+# Below 2**32 times the smallest subnormal (~2.1e-314) a span has fewer than 32 significant bits:
+# collinearity and closure tests of REL_TOL = 1e-9 cannot be decided on such numbers.
+_SMALLEST_SPAN = math.ldexp(1.0, -1074 + 32)
+# Polygon.regular refuses more vertices than this (a few hundred MB of arrays would follow).
+_MAX_REGULAR = 10**7
 
 
 def _power_of_two_at_most(x: float) -> float:
@@ -233,9 +240,17 @@ def _hull_indices(pts: np.ndarray) -> tuple[np.ndarray, bool]:
         span = np.ptp(pts, axis=0)
     if not np.all(np.isfinite(span)):
         raise GeometryError("coordinates out of range: the points span more than the largest float")
+    if not math.isfinite(math.hypot(float(span[0]), float(span[1]))):
+        # Edge lengths and the diameter function's amplitudes are at most this diagonal:
+        # refusing here keeps every one of them a float.
+        raise GeometryError("coordinates out of range: the part's bounding box has a diagonal longer than "
+                            "the largest float")
     scale = float(np.max(span))
     if scale <= 0:
         raise DegenerateGeometryError("all points coincide: a part needs three non-collinear points")
+    if scale < _SMALLEST_SPAN:
+        raise GeometryError(f"coordinates out of range: the points span only {scale:.6g}, a subnormal float "
+                            f"with fewer than 32 significant bits (spans from {_SMALLEST_SPAN:.3g} are accepted)")
     # Centred and divided by a power of two near the largest absolute coordinate, so that every
     # product the hull forms (cross products of the filters below) is of
     # numbers of size <= 4: no overflow at 1e160, no underflow at 1e-300. The turn
@@ -376,7 +391,7 @@ class Polygon:
         Hull vertices, counter-clockwise, read-only.
     hull_used : bool
         True when the input was not already a strictly convex polygon listed
-        counter-clockwise or clockwise (spec.md: the output says so).
+        counter-clockwise or clockwise (the commands' output says so).
 
     Raises
     ------
@@ -417,8 +432,11 @@ class Polygon:
     @classmethod
     def regular(cls, n: int, radius: float = 1.0, phase: float = 0.0) -> "Polygon":
         """Regular ``n``-gon of circumradius ``radius`` centred at the origin."""
-        if n < 3:
-            raise GeometryError(f"a regular polygon needs n >= 3, got {n}")
+        from .checks import integer, positive, real
+
+        n = integer("n", n, low=3, high=_MAX_REGULAR)
+        radius = positive("radius", radius, bounded=False)
+        phase = real("phase", phase)
         t = phase + 2 * math.pi * np.arange(n) / n
         return cls(np.column_stack([radius * np.cos(t), radius * np.sin(t)]))
 
@@ -430,6 +448,7 @@ class Polygon:
         they are used as given, so parallel consecutive vectors merge.
         """
         vec = as_points(vectors, "edge vectors")
+        start = as_points([start], "start")[0] if start is not None else np.zeros(2)
         scale = float(np.sum(np.hypot(vec[:, 0], vec[:, 1])))
         if scale <= 0 or np.hypot(*vec.sum(axis=0)) > length_tol(scale) * len(vec):
             raise GeometryError("edge vectors do not close: their sum is not zero")
@@ -444,7 +463,7 @@ class Polygon:
 
     @property
     def hull_used(self) -> bool:
-        """Whether the input points were not already a strictly convex polygon (spec.md)."""
+        """Whether the input points were not already a strictly convex polygon (docs/formats.md)."""
         return self._hull_used
 
     @property
@@ -485,8 +504,21 @@ class Polygon:
 
     @cached_property
     def perimeter(self) -> float:
-        """Sum of the edge lengths (Cauchy: the integral of ``d`` over ``[0, pi)``)."""
-        return float(self.edge_lengths.sum())
+        """Sum of the edge lengths (Cauchy: the integral of ``d`` over ``[0, pi)``).
+
+        Raises
+        ------
+        GeometryError
+            If the sum is beyond the float range (a part of size 1e308 has a
+            perimeter above 1.8e308), though every edge length is a float.
+        """
+        with np.errstate(over="ignore"):
+            out = float(self.edge_lengths.sum())
+        if not math.isfinite(out):
+            s = float(self.edge_lengths.max())
+            raise GeometryError(f"coordinates out of range: the perimeter ({float(np.sum(self.edge_lengths / s)):.6g}"
+                                f" * {s:.6g}) is larger than the largest float")
+        return out
 
     @cached_property
     def _unit_frame(self):
@@ -563,18 +595,24 @@ class Polygon:
     # -- transformations (each returns a new polygon) ------------------------------
     def translated(self, offset) -> "Polygon":
         """The polygon moved by ``offset``, ``(2,)`` float."""
-        return Polygon(self._vertices + np.asarray(offset, float))
+        return Polygon(self._vertices + as_points([offset], "offset")[0])
 
     def rotated(self, angle: float, about=(0.0, 0.0)) -> "Polygon":
         """The polygon turned counter-clockwise by ``angle`` radians about the point ``about``."""
+        from .checks import real
+
+        angle = real("angle", angle)
         c, s = math.cos(angle), math.sin(angle)
         r = np.array([[c, -s], [s, c]])
-        o = np.asarray(about, float)
+        o = as_points([about], "about")[0]
         return Polygon((self._vertices - o) @ r.T + o)
 
     def scaled(self, factor: float) -> "Polygon":
         """The polygon with every coordinate multiplied by ``factor > 0`` (about the origin)."""
-        if not (math.isfinite(factor) and factor > 0):
+        from .checks import real
+
+        factor = real("factor", factor)
+        if not factor > 0:
             raise GeometryError(f"scale factor must be a positive finite number, got {factor}")
         return Polygon(self._vertices * factor)
 

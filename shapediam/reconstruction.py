@@ -134,6 +134,9 @@ def lemma2_perimeters(d: DiameterFunction) -> np.ndarray:
     -------
     t : (Z,) float
     """
+    from .checks import instance
+
+    instance("d", d, DiameterFunction)
     phi, l, a = d.transitions, d.l, d.alpha
     Z = d.Z
     nxt = _next_angles(phi)
@@ -150,6 +153,10 @@ def lemma2_perimeters(d: DiameterFunction) -> np.ndarray:
 
 def lemma2_perimeter(d: DiameterFunction, j: int) -> float:
     """Lemma 2's ``t(phi_j)`` for one transition index ``j`` (see :func:`lemma2_perimeters`)."""
+    from .checks import instance, integer
+
+    instance("d", d, DiameterFunction)
+    j = integer("j", j)
     if not 0 <= j < d.Z:
         raise InvalidInputError(f"transition index {j} out of range 0..{d.Z - 1}")
     return float(lemma2_perimeters(d)[j])
@@ -177,6 +184,9 @@ def phi_t_from_diameter(d: DiameterFunction, method: str = "slopes") -> tuple[np
     phi : (Z,) float, in [0, pi), increasing
     t : (Z,) float, positive
     """
+    from .checks import instance
+
+    instance("d", d, DiameterFunction)
     if method == "lemma2":
         t = lemma2_perimeters(d)
     elif method == "slopes":
@@ -521,6 +531,9 @@ def lemma2_construction(polygon, j: int) -> Lemma2Construction:
     j : int
         Index of the middle transition ``phi_1`` in ``diameter_function(P).transitions``.
     """
+    from .checks import integer
+
+    j = integer("j", j)
     P = polygon if isinstance(polygon, Polygon) else Polygon(polygon)
     d = diameter_function(P)
     Z = d.Z

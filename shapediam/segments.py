@@ -234,6 +234,10 @@ def match_orientations(vectors, phi) -> tuple:
     forward : (m,) bool
         Whether the vector points along ``phi_j`` (rather than ``phi_j + pi``).
     """
+    from .checks import array
+
+    vectors = array("vectors", vectors, shape=(None, 2))
+    phi = array("phi", phi, ndim=1)
     V = np.asarray(vectors, float).reshape(-1, 2)
     phi = np.asarray(phi, float).reshape(-1)
     ang = np.arctan2(V[:, 1], V[:, 0])
@@ -247,17 +251,23 @@ def match_orientations(vectors, phi) -> tuple:
 
 
 def parse_segments(data, source: str = "segments file") -> Segments:
-    """Read spec.md's ``{"segments": [[length, angle], ...]}`` or ``{"vectors": [[dx, dy], ...]}``."""
-    if not isinstance(data, dict) or not (("segments" in data) ^ ("vectors" in data)):
-        raise FileFormatError(f"{source}: expected an object with exactly one of 'segments' or 'vectors'")
+    """Build the segments of ``{"segments": [[length, angle], ...]}`` or ``{"vectors": [[dx, dy], ...]}``.
+
+    The structure is checked against ``shapediam/schemas/segments.json``
+    (``docs/formats.md``, "Segments file"): exactly one of the two keys, each
+    item a pair of numbers. Integer vectors are kept exact.
+
+    Raises
+    ------
+    FileFormatError
+        The structure does not follow the format, or the segments are
+        unusable (zero length, non-finite).
+    """
+    from .schemas import check
+
+    check("segments", data, source)
     key = "segments" if "segments" in data else "vectors"
     items = data[key]
-    if not isinstance(items, list) or not items:
-        raise FileFormatError(f"{source}: '{key}' must be a non-empty list")
-    for i, it in enumerate(items):
-        if not (isinstance(it, list) and len(it) == 2 and all(isinstance(c, (int, float)) and not isinstance(c, bool)
-                                                             for c in it)):
-            raise FileFormatError(f"{source}: {key}[{i}] must be a pair of numbers")
     try:
         return Segments.from_length_angle(items) if key == "segments" else Segments(items)
     except GeometryError as exc:

@@ -5,7 +5,7 @@ distance by projecting every vertex (:func:`shapediam.diameter.width_bruteforce`
 and lets the part turn, as Rao & Goldberg's principle of frictionless
 squeezing says (3.1.1), in the direction that lowers the jaw distance until
 it stops at a local minimum. At a maximum both directions lower it; the part
-then turns towards larger angles, which is spec.md's left-closed step
+then turns towards larger angles, which is the package's left-closed step
 convention. So it cross-checks :class:`shapediam.squeeze.TransferFunction`
 independently.
 
@@ -71,7 +71,12 @@ def squeeze(points, phi: float, step: float = WALK_STEP, chunk: int = 64) -> flo
     -------
     float in ``[0, pi)``
     """
-    pts = np.asarray(getattr(points, "vertices", points), float)
+    from .checks import positive, real
+    from .polygon import as_points
+
+    pts = as_points(getattr(points, "vertices", points))
+    phi = real("phi", phi)
+    step = positive("step", step)
     pts = pts - pts.mean(axis=0)
     scale = float(np.ptp(pts, axis=0).max())
     probe = _PROBE
@@ -147,10 +152,15 @@ def execute_plan(points, plan: Plan, *, eps: float | None = None, rotation_error
     -------
     leaf parts, trace (one dict per grasp: grasp, phi, reading)
     """
-    rng = np.random.default_rng(rng)
-    eps = plan.eps if eps is None else float(eps)
-    pts = np.asarray(getattr(points, "vertices", points), float)
-    phi = float(rng.uniform(0, PI)) if phi0 is None else float(phi0)
+    from .checks import instance, nonnegative, real, seed
+    from .polygon import as_points
+
+    instance("plan", plan, Plan)
+    rng = np.random.default_rng(seed("rng", rng))
+    eps = plan.eps if eps is None else nonnegative("eps", eps)
+    rotation_error = nonnegative("rotation_error", rotation_error)
+    pts = as_points(getattr(points, "vertices", points))
+    phi = float(rng.uniform(0, PI)) if phi0 is None else real("phi0", phi0)
     node = plan.root
     trace = []
     first = True
@@ -184,10 +194,15 @@ def monte_carlo(parts, plan: Plan, trials: int = 200, *, eps: float | None = Non
     -------
     dict with ``rate`` (overall), ``per_part`` {name: rate}, ``trials``.
     """
-    if trials < 1:
-        raise InvalidInputError("trials must be >= 1")
+    from .checks import instance, integer, nonnegative, rng as checked_rng
+
+    trials = integer("trials", trials, low=1, high=10**9)
+    instance("plan", plan, Plan)
+    if eps is not None:
+        eps = nonnegative("eps", eps)
+    rotation_error = nonnegative("rotation_error", rotation_error)
     names, polys = as_library(parts)
-    rng = np.random.default_rng(seed)
+    rng = checked_rng("seed", seed)
     per = {}
     grasps = []
     for name, P in zip(names, polys):

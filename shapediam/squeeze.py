@@ -3,7 +3,7 @@
 Rao & Goldberg, Sections 3.1.1-3.2: a frictionless parallel-jaw squeeze
 locally minimises the jaw distance, so every jaw orientation between two
 adjacent maxima of ``d`` ends at the one minimum between them. Steps are
-left-closed and right-open, ``[max_i, max_{i+1})`` (spec.md).
+left-closed and right-open, ``[max_i, max_{i+1})`` (docs/formats.md).
 
 Orientations are the jaw's orientation in the part frame, modulo pi.
 """
@@ -160,5 +160,9 @@ def transfer_function(part) -> TransferFunction:
     """Gamma of a polygon, a point set, or a DiameterFunction."""
     if isinstance(part, DiameterFunction):
         return TransferFunction(part)
+    if part is None or isinstance(part, (str, bytes, dict)):
+        from .errors import InvalidTypeError
+
+        raise InvalidTypeError(f"part must be a Polygon, a point set or a DiameterFunction, got {type(part).__name__}")
     P = part if isinstance(part, Polygon) else Polygon(part)
     return TransferFunction(diameter_function(P))

@@ -70,6 +70,7 @@ from .tolerance import ANGLE_TOL, length_tol, mod_2pi, mod_pi
 
 __all__ = [
     "PiecewiseSinusoid",
+    "function_records",
     "parse_function",
     "read_function",
     "PrintedConditions",
@@ -469,50 +470,62 @@ class PiecewiseSinusoid:
 
 
 # -- reading a function ----------------------------------------------------------------------
-def _is_number(x) -> bool:
-    return isinstance(x, (int, float)) and not isinstance(x, bool)
+def function_records(data, source: str = "function file") -> tuple[list[dict], bool]:
+    """The function records of a parsed diameter-function file.
 
+    A file is one record ``{"pieces": [{"start", "end", "l", "alpha"}, ...]}``
+    or a non-empty list of them; a record may also carry the other fields
+    ``shapediam diameter`` prints for a part (``name``, ``transitions``, ...),
+    so that command's output is read as it is (``docs/formats.md``).
 
-def parse_function(data, source: str = "function") -> PiecewiseSinusoid:
-    """Validate spec's ``{"pieces": [{"start", "end", "l", "alpha"}, ...]}``.
-
-    The pieces cover ``[0, pi)`` (what ``shapediam diameter`` prints) or
-    ``[0, 2 pi)`` (Theorem 1's S^1 form). Extra keys are ignored, so one
-    record of ``shapediam diameter`` is accepted as it is.
+    Returns
+    -------
+    records : list of dict
+        The records, in file order.
+    many : bool
+        Whether the file is a list (then ``shapediam validate`` prints a list).
 
     Raises
     ------
     FileFormatError
-        Not an object with a non-empty 'pieces' list of objects with four numbers.
+        The structure does not follow ``shapediam/schemas/function.json``
+        (missing or unknown keys are named).
+    """
+    from .schemas import check
+
+    check("function", data, source)
+    return (list(data), True) if isinstance(data, list) else ([data], False)
+
+
+def parse_function(data, source: str = "function") -> PiecewiseSinusoid:
+    """Build the function of one record ``{"pieces": [{"start", "end", "l", "alpha"}, ...]}``.
+
+    The pieces cover ``[0, pi)`` (what ``shapediam diameter`` prints) or
+    ``[0, 2 pi)`` (Theorem 1's S^1 form). The other fields of a
+    ``shapediam diameter`` record are accepted; any other key is an error.
+
+    Raises
+    ------
+    FileFormatError
+        The structure does not follow the format, or ``data`` is a list of
+        records (read those with :func:`function_records`).
     InvalidInputError
         Non-finite numbers, ``l <= 0``, gaps, overlaps, wrong cover.
     """
-    if not isinstance(data, dict) or "pieces" not in data:
-        raise FileFormatError(f"{source}: expected an object with a 'pieces' list")
-    items = data["pieces"]
-    if not isinstance(items, list) or not items:
-        raise FileFormatError(f"{source}: 'pieces' must be a non-empty list")
-    rows = []
-    for i, item in enumerate(items):
-        if not isinstance(item, dict):
-            raise FileFormatError(f"{source}: piece {i} is not an object")
-        row = []
-        for key in ("start", "end", "l", "alpha"):
-            if key not in item:
-                raise FileFormatError(f"{source}: piece {i} has no '{key}'")
-            if not _is_number(item[key]):
-                raise FileFormatError(f"{source}: piece {i}: '{key}' must be a number, got {item[key]!r}")
-            row.append(float(item[key]))
-        rows.append(row)
+    records, many = function_records(data, source)
+    if many:
+        raise FileFormatError(f"{source}: holds a list of {len(records)} function records, not one; "
+                              "read it with function_records")
+    rows = [[float(p[k]) for k in ("start", "end", "l", "alpha")] for p in records[0]["pieces"]]
     arr = np.array(rows, float)
     try:
         return PiecewiseSinusoid.from_pieces(arr[:, 0], arr[:, 1], arr[:, 2], arr[:, 3])
     except InvalidInputError as exc:
-        raise InvalidInputError(f"{source}: {exc}") from None
+        raise type(exc)(f"{source}: {exc}") from None
 
 
 def read_function(path) -> PiecewiseSinusoid:
-    """Read a diameter-function file (spec.md, ``shapediam validate FUNC``)."""
+    """Read a diameter-function file holding one record (``docs/formats.md``, "Diameter-function file")."""
     from .io import read_json
 
     return parse_function(read_json(path, "function file"), f"function file {str(path)!r}")
@@ -737,6 +750,19 @@ def validate_diameter_function(f) -> Validity:
     from .construction import _tiny_edge_threshold, compare_functions, polygon_from_slope_jumps
 
     f = _as_function(f)
+    f, unit = _unit_scaled(f)
+    if unit != 1.0:
+        # Decided on f / unit (an exact power of two), where products of amplitudes and the
+        # tolerances neither overflow nor underflow; lengths are scaled back before returning.
+        v = validate_diameter_function(f)
+        note = f" (lengths in units of 2^{math.frexp(unit)[1] - 1})"
+        printed = v.printed
+        printed = PrintedConditions(**{**{k: getattr(printed, k) for k in (
+            "continuous", "positive", "enough_transitions", "period_pi", "minima_on_transitions",
+            "no_maximum_on_transition")}, "reasons": tuple(r + note for r in printed.reasons)})
+        return Validity(v.valid, tuple(r + note for r in v.reasons), v.transitions, _ro(v.slope_jumps * unit),
+                        printed, None if v.polygon is None else v.polygon.scaled(unit),
+                        None if v.polygon is None else diameter_function(v.polygon.scaled(unit)), v.comparison)
     printed = printed_conditions(f)
     reasons = []
     cont, per = _discontinuities(f)
@@ -784,6 +810,25 @@ def validate_diameter_function(f) -> Validity:
             f"{_fmt(cmp.max_sample_error)} (relative): transitions closer than the angle tolerance?")
         return Validity(False, tuple(reasons), _ro(phi), _ro(jumps), printed)
     return Validity(True, (), _ro(phi), _ro(jumps), printed, P, d, cmp)
+
+
+# Amplitudes whose largest is in [2^-500, 2^500] are validated as given (bitwise the
+# historical results); outside, on the function divided by a power of two near it.
+_UNIT_RANGE = (math.ldexp(1.0, -500), math.ldexp(1.0, 500))
+
+
+def _unit_scaled(f: PiecewiseSinusoid) -> tuple[PiecewiseSinusoid, float]:
+    """``(f / s, s)`` with ``s`` a power of two near ``f``'s largest amplitude (``s = 1`` for ordinary sizes)."""
+    top = float(np.max(np.hypot(f.vectors[:, 0] / 2, f.vectors[:, 1] / 2))) * 2
+    if _UNIT_RANGE[0] <= top <= _UNIT_RANGE[1]:
+        return f, 1.0
+    from .polygon import _SMALLEST_SPAN
+
+    if top < _SMALLEST_SPAN:
+        raise InvalidInputError(f"amplitudes out of range: the largest is {top:.6g}, a subnormal float with fewer "
+                                f"than 32 significant bits (from {_SMALLEST_SPAN:.3g} they are accepted)")
+    s = math.ldexp(1.0, math.frexp(top)[1] - 1)
+    return PiecewiseSinusoid(f.breakpoints, f.vectors / s, form=f.form, scale=f.scale / s), s
 
 
 def is_valid_diameter_function(f) -> bool:

@@ -1,4 +1,4 @@
-"""An exact verifier of grasp plans under spec.md's semantics.
+"""An exact verifier of grasp plans under the semantics of docs/formats.md.
 
 For every part, the first grasp meets the part at any orientation in
 ``[0, pi)``, so exactly every step of ``Gamma`` that ``phi + x`` can fall in
@@ -23,7 +23,7 @@ plan must be correct either way (``rotation_margin`` is then <= ANGLE_TOL).
 Leaf orientations: when a leaf lists ``orientations``, the part's true final
 jaw orientation must be among those listed for it (to ANGLE_TOL, mod pi);
 a leaf reached without any grasp (one-part plans) has an unknown orientation
-and may not list any. spec.md defines a plan's correctness by the names its
+and may not list any. docs/formats.md defines a plan's correctness by the names its
 leaves reach, so ``correct`` keeps that meaning and wrong orientation claims
 are reported apart (``orientations_correct``, ``orientation_failures``);
 ``shapediam verify`` exits 1 on either.
@@ -36,6 +36,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .budget import Budget, as_budget
 from .errors import InvalidInputError
 from .graph import PartLibrary
 from .plan import GraspNode, Leaf, Plan
@@ -160,7 +161,8 @@ def reading_branches(node: GraspNode, diameter: float, eps: float) -> list[int]:
 
 def verify_plan(parts, plan: Plan, eps: float | None = None, max_failures: int = 50,
                 check_shared: bool = True, rotation_error: float = 0.0,
-                tolerances: bool = False) -> VerificationReport:
+                tolerances: bool = False, time_limit: float | None = None,
+                budget: Budget | None = None) -> VerificationReport:
     """Check a plan for every part, initial orientation and reading.
 
     Parameters
@@ -185,14 +187,20 @@ def verify_plan(parts, plan: Plan, eps: float | None = None, max_failures: int =
         reading model (some pair of their stable orientations with an empty
         resolving set at threshold ``2 eps``): otherwise a single leaf naming
         every part would pass.
+    time_limit : float, optional
+        Seconds for the whole check, bisections included;
+        :class:`~shapediam.errors.TimeLimitError` when passed (no partial report).
+    budget : Budget, optional
+        Shared deadline and progress (:mod:`shapediam.budget`).
 
     Returns
     -------
     VerificationReport
     """
-    eps = plan.eps if eps is None else float(eps)
-    if not (math.isfinite(eps) and eps > 0):
-        raise InvalidInputError(f"eps must be > 0, got {eps}")
+    from .checks import instance, positive
+
+    instance("plan", plan, Plan)
+    eps = positive("eps", plan.eps if eps is None else eps)
     lib = parts if isinstance(parts, PartLibrary) else PartLibrary(parts)
     index = {n: i for i, n in enumerate(lib.names)}
     missing = [p for p in plan.parts if p not in index]
@@ -202,12 +210,13 @@ def verify_plan(parts, plan: Plan, eps: float | None = None, max_failures: int =
     if extra:
         raise InvalidInputError(f"the parts file has part(s) the plan does not know: {extra}")
 
+    bud = as_budget(budget, time_limit, "verify time limit")
     rep = VerificationReport(correct=True, eps=eps)
     margin = [math.inf]
     shared: set[tuple[str, ...]] = set()
     mean_parts = []
 
-    for name in plan.parts:
+    for part_no, name in enumerate(plan.parts):
         tf = lib.transfer[index[name]]
 
         def fail(interval, trace, reached, reason):
@@ -217,6 +226,7 @@ def verify_plan(parts, plan: Plan, eps: float | None = None, max_failures: int =
                 rep.failures.append(Failure(name, interval, tuple(trace), tuple(reached), reason))
 
         def walk(node, phi, trace, interval, depth):
+            bud.tick(part_no + 1, len(plan.parts), "verifying the plan (part)")
             if isinstance(node, Leaf):
                 rep.n_paths += 1
                 rep.max_grasps = max(rep.max_grasps, depth)
@@ -283,8 +293,8 @@ def verify_plan(parts, plan: Plan, eps: float | None = None, max_failures: int =
     if check_shared and shared:
         _check_shared(lib, index, shared, eps, rep, fail_cls=Failure, max_failures=max_failures)
     if tolerances and rep.correct:
-        rep.rotation_tolerance = rotation_tolerance(lib, plan, eps=eps)
-        rep.noise_tolerance = noise_tolerance(lib, plan)
+        rep.rotation_tolerance = rotation_tolerance(lib, plan, eps=eps, budget=bud)
+        rep.noise_tolerance = noise_tolerance(lib, plan, budget=bud)
     return rep
 
 
@@ -310,7 +320,8 @@ def _steps_in_window(tf, theta: float, r: float) -> list[int]:
     return sorted(out)
 
 
-def _largest_passing(ok, lo: float, hi: float, resolution: float) -> float:
+def _largest_passing(ok, lo: float, hi: float, resolution: float, budget: Budget | None = None,
+                     what: str = "bisection") -> float:
     """Bisection for the largest value in ``[lo, hi]`` with ``ok`` true.
 
     ``ok`` must be monotone (true up to some value, false after) and true at
@@ -319,7 +330,12 @@ def _largest_passing(ok, lo: float, hi: float, resolution: float) -> float:
     """
     if ok(hi):
         return hi
+    steps = max(1, math.ceil(math.log2(max((hi - lo) / resolution, 1.0))))
+    k = 0
     while hi - lo > resolution:
+        k += 1
+        if budget is not None:
+            budget.tick(k, steps, what)
         mid = (lo + hi) / 2
         if ok(mid):
             lo = mid
@@ -328,21 +344,25 @@ def _largest_passing(ok, lo: float, hi: float, resolution: float) -> float:
     return lo
 
 
-def rotation_tolerance(parts, plan: Plan, eps: float | None = None, rel: float = ROTATION_RESOLUTION) -> float:
+def rotation_tolerance(parts, plan: Plan, eps: float | None = None, rel: float = ROTATION_RESOLUTION,
+                       time_limit: float | None = None, budget: Budget | None = None) -> float:
     """Largest gripper-rotation error (radians) under which the plan stays correct.
 
     Monotone in the error (a wider window only adds steps), so bisection on
     :func:`verify_plan` with ``rotation_error`` finds it to ``rel`` radians;
-    ``pi / 2`` when any error is survived.
+    ``pi / 2`` when any error is survived. ``time_limit`` / ``budget`` as
+    in :func:`verify_plan`.
     """
     lib = parts if isinstance(parts, PartLibrary) else PartLibrary(parts)
+    bud = as_budget(budget, time_limit, "verify time limit")
 
     def ok(r):
-        return verify_plan(lib, plan, eps=eps, max_failures=0, check_shared=False, rotation_error=r).correct
+        return verify_plan(lib, plan, eps=eps, max_failures=0, check_shared=False, rotation_error=r,
+                           budget=bud).correct
 
     if not ok(0.0):
         return 0.0
-    return _largest_passing(ok, 0.0, PI / 2, rel)
+    return _largest_passing(ok, 0.0, PI / 2, rel, bud, "rotation tolerance (bisection step)")
 
 
 def _noise_free_length(root: GraspNode, s: int, tf) -> int:
@@ -374,19 +394,22 @@ def _sigma_equivalent_somewhere(lib: PartLibrary, pa: int, pb: int, threshold: f
                if abs(lib.diameters[u] - lib.diameters[v]) <= threshold)
 
 
-def noise_tolerance(parts, plan: Plan, rel: float = NOISE_RESOLUTION) -> float:
+def noise_tolerance(parts, plan: Plan, rel: float = NOISE_RESOLUTION, time_limit: float | None = None,
+                    budget: Budget | None = None) -> float:
     """Largest sensor error bound under which the plan is still correct.
 
     Correctness is monotone in eps (a larger bound only adds branches), so
     bisection on :func:`verify_plan` finds it to ``rel`` times the plan's eps;
     returns 0.0 when the plan fails already at ``rel`` times its eps.
+    ``time_limit`` / ``budget`` as in :func:`verify_plan`.
     """
     lib = parts if isinstance(parts, PartLibrary) else PartLibrary(parts)
+    bud = as_budget(budget, time_limit, "verify time limit")
 
     def ok(e):
-        return verify_plan(lib, plan, eps=e, max_failures=0, check_shared=False).correct
+        return verify_plan(lib, plan, eps=e, max_failures=0, check_shared=False, budget=bud).correct
 
     tiny = plan.eps * rel
     if not ok(tiny):
         return 0.0
-    return _largest_passing(ok, tiny, lib.scale, rel * plan.eps)
+    return _largest_passing(ok, tiny, lib.scale, rel * plan.eps, bud, "noise tolerance (bisection step)")

@@ -1,4 +1,4 @@
-"""``shapediam diameter`` on good and bad inputs (spec.md)."""
+"""``shapediam diameter`` on good and bad inputs (docs/formats.md)."""
 
 import json
 import subprocess

@@ -1,4 +1,4 @@
-"""``shapediam family`` (spec.md)."""
+"""``shapediam family`` (docs/formats.md)."""
 
 import json
 
@@ -41,12 +41,15 @@ def test_seed_makes_output_reproducible(parts_file, capsys, tmp_path):
     assert len(json.loads(out.read_text())["parts"]) == 4
 
 
-def test_parallelogram_exits_2_saying_so(tmp_path, capsys):
+def test_parallelogram_exits_1_saying_so(tmp_path, capsys):
+    # a part without a family is a per-part error (docs/formats.md), not bad input
     f = tmp_path / "pg.json"
     f.write_text(json.dumps({"parts": [{"name": "pg", "vertices": shapes.PARALLELOGRAM}]}))
     code, out, err = run(["family", str(f), "--count", "2"], capsys)
-    assert code == 2 and out == "" and len(err.strip().splitlines()) == 1
+    assert code == 1 and len(err.strip().splitlines()) == 1
     assert "parallelogram" in err and "'pg'" in err
+    data = json.loads(out)
+    assert data["parts"] == [] and "parallelogram" in data["sources"][0]["error"]
 
 
 @pytest.mark.parametrize("opts", [["--count", "0"], ["--count", "x"], [], ["--count", "2", "--seed", "-1"]])

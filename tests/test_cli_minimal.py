@@ -1,4 +1,4 @@
-"""``shapediam minimal`` and ``minimal --segments`` (spec.md)."""
+"""``shapediam minimal`` and ``minimal --segments`` (docs/formats.md)."""
 
 import json
 import subprocess

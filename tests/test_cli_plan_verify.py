@@ -1,4 +1,4 @@
-"""``shapediam plan`` and ``shapediam verify`` (spec.md's command table)."""
+"""``shapediam plan`` and ``shapediam verify`` (docs/formats.md)."""
 
 import json
 import math
@@ -31,7 +31,9 @@ def test_plan_then_verify_round_trip(parts_file, tmp_path):
     r = run("plan", parts_file, "--eps", "1e-3", "-o", out)
     assert r.returncode == 0, r.stderr
     plan = json.loads(out.read_text())
-    assert plan["planner"] == "suboptimal" and plan["length"] == 2 and "sigma_equivalent" in plan
+    # the default planner is optimal; these three parts finish far inside its search time (no fallback)
+    assert plan["planner"] == "optimal" and plan["length"] == 2 and "sigma_equivalent" in plan
+    assert "fallback" not in plan
     assert plan["parts"] == ["triangle", "house", "square"]
     v = run("verify", parts_file, out)
     assert v.returncode == 0, v.stderr
@@ -40,14 +42,15 @@ def test_plan_then_verify_round_trip(parts_file, tmp_path):
 
 
 def test_paper_variant_and_rotation_angle_options(parts_file, tmp_path, capsys):
-    assert main(["plan", str(parts_file), "--eps", "1e-3", "--variant", "paper", "--angle", "rotation"]) == 0
+    assert main(["plan", str(parts_file), "--eps", "1e-3", "--planner", "suboptimal", "--variant", "paper",
+                 "--angle", "rotation"]) == 0
     plan = json.loads(capsys.readouterr().out)
     assert plan["planner"] == "suboptimal-paper" and plan["angle"] == "rotation"
 
 
 def test_verify_exits_1_on_a_wrong_plan(parts_file, tmp_path):
     out = tmp_path / "plan.json"
-    assert run("plan", parts_file, "--eps", "1e-3", "-o", out).returncode == 0
+    assert run("plan", parts_file, "--eps", "1e-3", "--planner", "suboptimal", "-o", out).returncode == 0
     plan = json.loads(out.read_text())
     # Swap the two leaves of the first branch: the plan is now wrong.
     br = plan["root"]["branches"][0]["node"]["branches"]
@@ -77,7 +80,7 @@ def test_verify_malformed_plan_exits_2(parts_file, tmp_path):
 
 def test_verify_reports_rotation_and_noise_tolerance_by_default(parts_file, tmp_path):
     out = tmp_path / "plan.json"
-    assert run("plan", parts_file, "--eps", "1e-3", "-o", out).returncode == 0
+    assert run("plan", parts_file, "--eps", "1e-3", "--planner", "suboptimal", "-o", out).returncode == 0
     rep = json.loads(run("verify", parts_file, out).stdout)
     # Fig. 12's plan (sensor-mode angle): survives 9.2 degrees and readings off by 0.25
     assert 0.15 < rep["rotation_tolerance"] < 0.17 and rep["rotation_tolerance"] <= math.pi / 2
@@ -102,7 +105,7 @@ def test_plan_and_verify_say_when_a_hull_was_used(tmp_path):
 
 def test_verify_exits_1_when_leaf_orientations_are_wrong(parts_file, tmp_path):
     out = tmp_path / "plan.json"
-    assert run("plan", parts_file, "--eps", "1e-3", "-o", out).returncode == 0
+    assert run("plan", parts_file, "--eps", "1e-3", "--planner", "suboptimal", "-o", out).returncode == 0
     plan = json.loads(out.read_text())
     leaf = plan["root"]["branches"][0]["node"]["branches"][0]["node"]
     leaf["orientations"] = [{"part": p, "phi": 1.0} for p in leaf["leaf"]]
@@ -113,7 +116,7 @@ def test_verify_exits_1_when_leaf_orientations_are_wrong(parts_file, tmp_path):
 
 
 def test_plan_passes_planner_options_through(parts_file, tmp_path, capsys):
-    assert main(["plan", str(parts_file), "--eps", "1e-3", "--angle", "rotation"]) == 0
+    assert main(["plan", str(parts_file), "--eps", "1e-3", "--planner", "suboptimal", "--angle", "rotation"]) == 0
     assert json.loads(capsys.readouterr().out)["angle"] == "rotation"
     assert main(["plan", str(parts_file), "--eps", "1e-3", "--planner", "paper-optimal",
                  "--leaf-rule", "pseudocode", "--factor", "2"]) == 0

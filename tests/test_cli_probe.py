@@ -1,4 +1,4 @@
-"""``shapediam probe`` as spec.md describes it."""
+"""``shapediam probe`` as docs/formats.md describes it (a list of records, also for one part)."""
 
 import json
 import math
@@ -33,7 +33,7 @@ def run(capsys, *argv):
 
 
 def quality_of(rec, eps):
-    """Recompute spec.md's quality from the printed probes alone."""
+    """Recompute the documented quality from the printed probes alone."""
     pts = np.array([p["point"] for p in rec["probes"]])
     e = np.array([p["edge"] for p in rec["probes"]])
     t = e[:, 1] - e[:, 0]
@@ -45,7 +45,7 @@ def quality_of(rec, eps):
 def test_default_slack(parts, capsys):
     code, out, err = run(capsys, "probe", parts, "--name", "quad", "--sigma", 0.05, "--eps", 0.001)
     assert code == 0 and not err
-    rec = json.loads(out)
+    rec = json.loads(out)[0]
     for key in ("probes", "quality", "initial_count", "initial_quality"):
         assert key in rec
     assert rec["initial_count"] == 8
@@ -65,17 +65,17 @@ def test_count_and_quality_options(parts, capsys):
     P = Polygon(shapes.HOUSE)
     cand = initial_probes(P, 0.02).probes
     _, out, _ = run(capsys, "probe", parts, "--name", "house", "--sigma", 0.02, "--eps", 0.001, "--count", 4)
-    rec = json.loads(out)
+    rec = json.loads(out)[0]
     assert len(rec["probes"]) == 4 and rec["quality"] >= rec["initial_quality"]
     best4 = best_subset_exhaustive(cand, 0.001, 4)
     assert rec["quality"] == pytest.approx(best4.gamma, rel=1e-9)
     q = 1.3 * rec["initial_quality"]
     _, out, _ = run(capsys, "probe", parts, "--name", "house", "--sigma", 0.02, "--eps", 0.001, "--quality", q)
-    rq = json.loads(out)
+    rq = json.loads(out)[0]
     fewest = exhaustive_minimum(cand, 0.001, q)
     assert rq["quality"] <= q and rq["count"] == fewest.count and rq["proven_minimal"] is True
     _, out, _ = run(capsys, "probe", parts, "--name", "house", "--sigma", 0.02, "--eps", 0.001, "--slack", 0)
-    r0 = json.loads(out)
+    r0 = json.loads(out)[0]
     assert r0["quality"] == pytest.approx(r0["initial_quality"], rel=1e-6)
 
 
@@ -86,14 +86,14 @@ def test_quality_is_never_above_q(parts, capsys):
     g3 = best_subset_exhaustive(cand, 0.001, 3).gamma
     for q, count in ((g3 * (1 - 5e-7), 4), (g3 * (1 + 1e-12), 3)):
         code, out, _ = run(capsys, "probe", parts, "--name", "quad", "--sigma", 0.02, "--eps", 0.001, "--quality", q)
-        rec = json.loads(out)
+        rec = json.loads(out)[0]
         assert code == 0 and rec["quality"] <= q * (1 + REL_TOL) and quality_of(rec, 0.001) <= q * (1 + REL_TOL)
         assert rec["count"] == count and rec["proven_minimal"] is True
 
 
 def test_count_is_honoured_on_unbounded_parts(parts, capsys):
     code, out, _ = run(capsys, "probe", parts, "--name", "thin", "--sigma", 0.05, "--eps", 0.001, "--count", 3)
-    rec = json.loads(out)
+    rec = json.loads(out)[0]
     assert code == 0 and rec["count"] == len(rec["probes"]) == 3 and rec["quality"] is None
     # Too large a count is an error on every part, bounded or not.
     for name in ("thin", "quad"):
@@ -108,7 +108,7 @@ def test_count_on_few_candidates_is_the_exhaustive_best(tmp_path, capsys):
     cand = initial_probes(Polygon(tri), 0.02).probes
     for k in (3, 4, 5):
         _, out, _ = run(capsys, "probe", f, "--sigma", 0.02, "--eps", 0.001, "--count", k)
-        assert json.loads(out)["quality"] == pytest.approx(best_subset_exhaustive(cand, 0.001, k).gamma, rel=1e-12)
+        assert json.loads(out)[0]["quality"] == pytest.approx(best_subset_exhaustive(cand, 0.001, k).gamma, rel=1e-12)
 
 
 @pytest.mark.parametrize("verts, sigma", [([[0, 0], [0.01, 0], [0.01, 0.01], [0, 0.01]], 0.05),
@@ -117,7 +117,7 @@ def test_no_edge_holds_a_probe(tmp_path, capsys, verts, sigma):
     f = tmp_path / "p.json"
     f.write_text(json.dumps({"parts": [{"name": "p", "vertices": verts}]}))
     code, out, _ = run(capsys, "probe", f, "--sigma", sigma, "--eps", 0.001)
-    rec = json.loads(out)
+    rec = json.loads(out)[0]
     assert code == 0 and rec["count"] == 0 and rec["quality"] is None
     assert rec["reason"].startswith("every edge is too short for the sigma-strip")
     need = f"{rec['short_edges'][0]['needed']:.6g}"
@@ -126,11 +126,11 @@ def test_no_edge_holds_a_probe(tmp_path, capsys, verts, sigma):
 
 def test_unbounded_is_null_with_reason(parts, capsys):
     code, out, _ = run(capsys, "probe", parts, "--name", "thin", "--sigma", 0.05, "--eps", 0.001)
-    rec = json.loads(out)
+    rec = json.loads(out)[0]
     assert code == 0 and rec["quality"] is None and rec["initial_quality"] is None
     assert "unbounded" in rec["reason"] and len(rec["short_edges"]) == 2
     _, out, _ = run(capsys, "probe", parts, "--name", "quad", "--sigma", 0.05, "--eps", 0.001, "--count", 2)
-    assert json.loads(out)["quality"] is None
+    assert json.loads(out)[0]["quality"] is None
 
 
 def test_all_parts_without_name(parts, capsys):
@@ -168,4 +168,4 @@ def test_malformed_file(tmp_path, capsys):
 def test_output_file(parts, tmp_path, capsys):
     o = tmp_path / "out.json"
     code, out, _ = run(capsys, "probe", parts, "--name", "quad", "--sigma", 0.05, "--eps", 0.001, "-o", o)
-    assert code == 0 and out == "" and math.isfinite(json.loads(o.read_text())["quality"])
+    assert code == 0 and out == "" and math.isfinite(json.loads(o.read_text())[0]["quality"])

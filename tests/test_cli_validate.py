@@ -1,4 +1,4 @@
-"""``shapediam validate`` on good and bad inputs (spec.md)."""
+"""``shapediam validate`` on good and bad inputs (docs/formats.md)."""
 
 import json
 

@@ -60,7 +60,7 @@ def test_length_equals_exhaustive_search(seed):
     eps = (0.01, 0.04)[seed % 2]
     p = checked(parts, eps)
     if p.extras["sigma_equivalent"]:
-        # leaves naming one part are impossible: compare under spec.md's leaf rule
+        # leaves naming one part are impossible: compare under the leaf rule of docs/formats.md
         p = checked(parts, eps, leaf_rule="spec")
         assert exhaustive_length(parts, eps, max_grasps=p.length, leaf_rule="spec") == p.length
     else:
@@ -102,7 +102,8 @@ def test_diameters_within_two_eps_are_never_trusted_apart():
     parts = [Part("a", Polygon(shapes.UNIT_SQUARE)), Part("b", Polygon(shapes.UNIT_SQUARE).scaled(1 + 1.5 * eps))]
     p = checked(parts, eps)
     assert p.length == 0 and set(p.root.parts) == {"a", "b"}
-    assert p.extras["sigma_equivalent"] == [["a", "b"]]
+    (pair,) = p.extras["sigma_equivalent"]
+    assert pair["parts"] == ["a", "b"] and pair["threshold"] == 2 * eps and pair["witnesses"]
     # 2.5 eps apart they are told apart by the first reading
     parts[1] = Part("b", Polygon(shapes.UNIT_SQUARE).scaled(1 + 2.5 * eps))
     assert checked(parts, eps).length == 1

@@ -389,7 +389,7 @@ def test_canonical_shapes_round_trip(name):
 @pytest.mark.parametrize("data, err, needle", [
     ([], FileFormatError, "'pieces'"),
     ({"pieces": []}, FileFormatError, "non-empty"),
-    ({"pieces": [1]}, FileFormatError, "not an object"),
+    ({"pieces": [1]}, FileFormatError, "piece 0 must be an object"),
     ({"pieces": [{"start": 0, "end": PI, "l": 1}]}, FileFormatError, "'alpha'"),
     ({"pieces": [{"start": 0, "end": PI, "l": "1", "alpha": 0}]}, FileFormatError, "number"),
     ({"pieces": [{"start": 0, "end": PI, "l": True, "alpha": 0}]}, FileFormatError, "number"),

@@ -1,4 +1,4 @@
-"""The exact plan verifier (spec.md's semantics)."""
+"""The exact plan verifier (the semantics of docs/formats.md)."""
 
 import math
 

@@ -1,4 +1,4 @@
-"""The ``shapediam`` command (spec.md, "The shapediam command").
+"""The ``shapediam`` command (its output: docs/formats.md).
 
 Each subcommand lives in its own module ``shapediam.cli.cmd_<name>`` with
 ``register(subparsers)``; this module only dispatches and turns every
@@ -9,14 +9,17 @@ with one line on standard error.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import importlib
+import signal
 import sys
+import threading
 
 from ..errors import ShapediamError
 
 __all__ = ["main", "COMMANDS"]
 
-# Order is the order of spec.md's table.
+# Order is the order of docs/formats.md's sections.
 COMMANDS = ["diameter", "validate", "family", "minimal", "plan", "verify", "probe", "reproduce"]
 
 
@@ -32,7 +35,14 @@ class _Parser(argparse.ArgumentParser):
 
 
 def build_parser() -> argparse.ArgumentParser:
+    from .. import __version__
+
     parser = _Parser(prog="shapediam", description="Shape from diameter and optimal probing, executable.")
+    parser.add_argument("--version", action="version", version=f"shapediam {__version__}",
+                        help="print the installed version and exit")
+    from ._common import add_max_input_size_option
+
+    add_max_input_size_option(parser, top_level=True)
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     sub.required = True
     for name in COMMANDS:
@@ -56,24 +66,81 @@ def _not_implemented(name):
     return run
 
 
-def main(argv=None) -> int:
-    prog = "shapediam"
+class _Terminated(KeyboardInterrupt):
+    """SIGTERM, raised where the program is, so that cleanup (temporary files) runs as for Ctrl-C."""
+
+
+def _raise_terminated(signum, frame):
+    raise _Terminated()
+
+
+@contextlib.contextmanager
+def _sigterm_as_interrupt():
+    """Within the block, SIGTERM behaves like SIGINT; the previous handler comes back afterwards.
+
+    Left alone off the main thread (signal handlers can only be set there)
+    and when SIGTERM was ignored by whoever started us.
+    """
+    previous = None
+    if threading.current_thread() is threading.main_thread():
+        try:
+            previous = signal.signal(signal.SIGTERM, _raise_terminated)
+        except (ValueError, OSError, AttributeError):
+            previous = None
+        if previous == signal.SIG_IGN:
+            signal.signal(signal.SIGTERM, signal.SIG_IGN)
+            previous = None
     try:
-        args = build_parser().parse_args(argv)
-        prog = f"shapediam {args.command}"
-        code = args.func(args)
-        return 0 if code is None else int(code)
-    except UsageError as exc:
-        print(f"{exc}", file=sys.stderr)
-        return 2
-    except ShapediamError as exc:
-        print(f"{prog}: error: {_one_line(exc)}", file=sys.stderr)
-        return 2
-    except BrokenPipeError:
-        return 0
-    except KeyboardInterrupt:
-        print("shapediam: interrupted", file=sys.stderr)
-        return 130
+        yield
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGTERM, previous)
+
+
+def main(argv=None) -> int:
+    """Run the command; the exit status: 0 done, 1 a check failed, 2 bad input or output, 130 interrupted.
+
+    Every failure the user can cause, including SIGINT and SIGTERM (the
+    output file is then left as it was, with no temporary beside it), is one
+    line on standard error and never a traceback.
+    """
+    prog = "shapediam"
+    with _sigterm_as_interrupt():
+        try:
+            args = build_parser().parse_args(argv)
+            prog = f"shapediam {args.command}"
+            from ..io import input_size_limit
+            from ._common import check_file_arguments
+
+            with input_size_limit(getattr(args, "max_input_size", None)):
+                check_file_arguments(args)
+                code = args.func(args)
+            return 0 if code is None else int(code)
+        except UsageError as exc:
+            _say(f"{exc}")
+            return 2
+        except ShapediamError as exc:
+            _say(f"{prog}: error: {_one_line(exc)}")
+            return 2
+        except BrokenPipeError:
+            from ..io import _silence_stdout
+
+            _silence_stdout()
+            _say(f"{prog}: error: cannot write to standard output: broken pipe")
+            return 2
+        except KeyboardInterrupt as exc:
+            _say(f"{prog}: interrupted" + (" (SIGTERM)" if isinstance(exc, _Terminated) else ""))
+            return 130
+
+
+def _say(line: str) -> None:
+    """One line on standard error, if there is a standard error to write to."""
+    if sys.stderr is None:
+        return
+    try:
+        print(line, file=sys.stderr, flush=True)
+    except (OSError, ValueError):
+        pass
 
 
 def _one_line(exc) -> str:

@@ -4,28 +4,93 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
 import sys
 
-from ..errors import InvalidInputError
-from ..io import dumps, write_json_atomic
+from ..errors import InvalidInputError, OutputError
+from ..io import STDIO, dumps, parse_size, write_json_atomic, write_stdout
 
-__all__ = ["add_output_option", "emit", "positive_float", "finite_float", "nonneg_int", "positive_int"]
+__all__ = ["add_output_option", "add_max_input_size_option", "emit", "check_file_arguments", "INPUT_ARGUMENTS",
+           "size_value", "positive_float", "finite_float", "angle_float", "nonneg_float", "nonneg_int", "positive_int",
+           "seed_int"]
+
+# The attributes of a parsed command line that name input files, with how messages call them.
+INPUT_ARGUMENTS = {"parts": "PARTS", "plan": "PLAN", "function": "FUNC", "segments": "--segments"}
+
+_MAX_INPUT_HELP = ("refuse input files larger than SIZE bytes (suffixes K, M, G: powers of 1024; "
+                   "default 64M, or SHAPEDIAM_MAX_INPUT_SIZE)")
 
 
 def add_output_option(p: argparse.ArgumentParser) -> None:
-    p.add_argument("-o", "--output", metavar="FILE", help="write the JSON to FILE (atomically) instead of stdout")
+    """``-o FILE`` and ``--max-input-size SIZE``, the options every file-reading subcommand shares."""
+    p.add_argument("-o", "--output", metavar="FILE",
+                   help="write the JSON to FILE instead of stdout ('-': stdout); a regular file is replaced "
+                        "atomically keeping its mode, a device or FIFO is written through, an input file is refused")
+    add_max_input_size_option(p)
+
+
+def add_max_input_size_option(p: argparse.ArgumentParser, top_level: bool = False) -> None:
+    """``--max-input-size``; on a subcommand it stays unset unless given, so the top-level value survives."""
+    p.add_argument("--max-input-size", metavar="SIZE", type=size_value,
+                   default=None if top_level else argparse.SUPPRESS, help=_MAX_INPUT_HELP)
+
+
+def size_value(text: str) -> int:
+    """argparse type: a byte count such as ``65536`` or ``10M`` (see :func:`shapediam.io.parse_size`)."""
+    try:
+        return parse_size(text)
+    except InvalidInputError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
 
 
 def emit(obj, args) -> None:
-    """Print JSON to stdout, or write it atomically to ``args.output``."""
+    """Print JSON to stdout, or write it to ``args.output`` (``-`` is stdout) without destroying anything."""
     out = getattr(args, "output", None)
-    if out:
+    if out and out != STDIO:
         write_json_atomic(out, obj)
     else:
-        sys.stdout.write(dumps(obj) + "\n")
+        write_stdout(dumps(obj) + "\n")
 
 
-def finite_float(text: str) -> float:
+def check_file_arguments(args) -> None:
+    """Refuse, before any work, two inputs from standard input or an output that is one of the inputs.
+
+    "The same file" is the same device and inode (``os.stat``, following
+    symbolic links), so a symlink or a hard link to an input is caught too.
+
+    Raises
+    ------
+    InvalidInputError
+        Two ``-`` inputs.
+    OutputError
+        ``-o`` names an input file.
+    """
+    inputs = [(label, value) for key, label in INPUT_ARGUMENTS.items()
+              if isinstance(value := getattr(args, key, None), (str, os.PathLike))]
+    from_stdin = [label for label, value in inputs if os.fspath(value) == STDIO]
+    if len(from_stdin) > 1:
+        raise InvalidInputError(f"only one input can come from standard input ('-'), not {' and '.join(from_stdin)}")
+    out = getattr(args, "output", None)
+    if not out or out == STDIO:
+        return
+    try:
+        st_out = os.stat(out)
+    except OSError:
+        return  # a new file (or one the writer will report) cannot be an input
+    for label, value in inputs:
+        if os.fspath(value) == STDIO:
+            continue
+        try:
+            st_in = os.stat(value)
+        except OSError:
+            continue
+        if (st_in.st_dev, st_in.st_ino) == (st_out.st_dev, st_out.st_ino):
+            same = "" if os.fspath(value) == os.fspath(out) else f" (the same file as {os.fspath(value)!r})"
+            raise OutputError(f"-o {out!r} is the {label} input{same}; writing it would destroy the input, "
+                              "choose another output file")
+
+
+def _number(text: str) -> float:
     try:
         x = float(text)
     except ValueError:
@@ -35,11 +100,35 @@ def finite_float(text: str) -> float:
     return x
 
 
+def _checked(check, text: str, *args):
+    """Run a :mod:`shapediam.checks` validator on a parsed option, as an argparse error."""
+    from .. import checks
+
+    try:
+        if check == "real":
+            return checks.real("the value", args[0], bounded=args[1])
+        return getattr(checks, check)("the value", *args)
+    except InvalidInputError as exc:
+        raise argparse.ArgumentTypeError(str(exc).replace("the value = ", "").replace("the value ", "")) from None
+
+
+def finite_float(text: str) -> float:
+    """argparse type: a finite number, 0 or of magnitude in ``[checks.SMALLEST, checks.LARGEST]``.
+
+    A subnormal such as 5e-324 or a value such as 1e300 would underflow or
+    overflow once multiplied by the tolerances: refused in one line.
+    """
+    return _checked("real", text, _number(text), True)
+
+
 def positive_float(text: str) -> float:
-    x = finite_float(text)
-    if x <= 0:
-        raise argparse.ArgumentTypeError(f"must be > 0, got {text}")
-    return x
+    """argparse type: a number ``> 0`` in ``[checks.SMALLEST, checks.LARGEST]``."""
+    return _checked("positive", text, _number(text))
+
+
+def nonneg_float(text: str) -> float:
+    """argparse type: 0 or a positive number in ``[checks.SMALLEST, checks.LARGEST]``."""
+    return _checked("nonnegative", text, _number(text))
 
 
 def _int_at_least(text: str, low: int) -> int:
@@ -60,8 +149,91 @@ def positive_int(text: str) -> int:
     return _int_at_least(text, 1)
 
 
+def seed_int(text: str) -> int:
+    """argparse type: a random seed, an integer ``>= 0`` (numpy refuses negative seeds)."""
+    return _int_at_least(text, 0)
+
+
+def angle_float(text: str) -> float:
+    """argparse type: any finite angle in radians (reduced by the code that uses it, so no range)."""
+    return _number(text)
+
+
 def require_positive(name: str, value: float) -> float:
-    """Library-side check with the error class the CLI turns into exit 2."""
-    if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
-        raise InvalidInputError(f"{name} must be a positive finite number, got {value!r}")
-    return float(value)
+    """Library-side check with the error class the CLI turns into exit 2 (see :func:`shapediam.checks.positive`)."""
+    from ..checks import positive
+
+    return positive(name, value)
+
+
+def warn(record: dict, message: str, command: str) -> None:
+    """Attach a warning to an output record and print it on standard error.
+
+    For results that are valid but almost surely not what the user meant (an
+    empty probe set, a plan that tells no part apart): the exit status stays 0,
+    the JSON carries the message in ``record["warnings"]`` (a list, created
+    here), and standard error gets one line ``shapediam COMMAND: warning: ...``
+    per warning, so that neither a script reading the JSON nor a person
+    watching the terminal misses it.
+
+    Parameters
+    ----------
+    record : dict
+        The JSON object being built (one per part for per-part commands).
+    message : str
+        One sentence; whitespace is collapsed so that it stays one line.
+    command : str
+        The subcommand's name, for the stderr prefix.
+    """
+    import sys
+
+    text = " ".join(message.split())
+    record.setdefault("warnings", []).append(text)
+    print(f"shapediam {command}: warning: {text}", file=sys.stderr, flush=True)
+
+
+def seconds_value(text: str) -> float:
+    """A positive, finite number of seconds (``--time-limit``)."""
+    try:
+        x = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number of seconds, got {text!r}") from None
+    if not (math.isfinite(x) and x > 0):
+        raise argparse.ArgumentTypeError(f"expected a positive number of seconds, got {text!r}")
+    return _checked("positive", text, x)
+
+
+def add_budget_options(p: argparse.ArgumentParser, time_limit: bool = True) -> None:
+    """``--time-limit SECONDS`` and ``--quiet``, for subcommands that can run long."""
+    if time_limit:
+        p.add_argument("--time-limit", metavar="SECONDS", type=seconds_value, default=None,
+                       help="give up (exit 2, no output written) when the computation takes longer "
+                            "(default: no limit)")
+    # Like git: progress is for a person at a terminal, so scripts and logs that
+    # read stderr only see it when they ask for it.
+    g = p.add_mutually_exclusive_group()
+    g.add_argument("--quiet", "-q", action="store_true",
+                   help="no progress lines on stderr")
+    g.add_argument("--progress", action="store_true",
+                   help="progress lines on stderr even when it is not a terminal (by default they appear, "
+                        "once a command has run a couple of seconds, only when stderr is a terminal)")
+
+
+def budget_from_args(args):
+    """The :class:`shapediam.budget.Budget` of ``--time-limit`` / ``--quiet``."""
+    from ..budget import Budget, stderr_progress
+
+    return Budget(getattr(args, "time_limit", None),
+                  progress=stderr_progress if wants_progress(args) else None, label="--time-limit")
+
+
+def wants_progress(args) -> bool:
+    """``--progress``, else not ``--quiet`` and stderr is a terminal."""
+    if getattr(args, "progress", False):
+        return True
+    if getattr(args, "quiet", False):
+        return False
+    try:
+        return sys.stderr.isatty()
+    except (AttributeError, ValueError):
+        return False

@@ -4,13 +4,13 @@ from __future__ import annotations
 
 from ..diameter import diameter_function
 from ..io import read_parts
-from ._common import add_output_option, emit, finite_float
+from ._common import add_output_option, angle_float, emit
 
 
 def register(sub) -> None:
     p = sub.add_parser("diameter", help="exact diameter function of each part")
     p.add_argument("parts", metavar="PARTS", help="parts file (.json)")
-    p.add_argument("--at", metavar="PHI", type=finite_float, nargs="+", action="extend", default=None,
+    p.add_argument("--at", metavar="PHI", type=angle_float, nargs="+", action="extend", default=None,
                    help="also evaluate d at these angles (radians)")
     add_output_option(p)
     p.set_defaults(func=run)

@@ -1,25 +1,17 @@
-"""``shapediam minimal PARTS [--all] [--method ...]`` and ``minimal --segments SEGS`` (spec.md)."""
+"""``shapediam minimal PARTS [--all] [--method ...]`` and ``minimal --segments SEGS``.
+
+Output formats: ``docs/formats.md``. With PARTS, a list with one record per
+part (``error`` instead of results for a part whose search failed; exit 1).
+"""
 
 from __future__ import annotations
 
-from ..errors import InvalidInputError
+from ..errors import InvalidInputError, ShapediamError
 from ..io import read_json, read_parts
 from ..minimal import METHODS, minimal_from_segments, minimal_polygons
 from ..segments import parse_segments
-from ._common import add_output_option, emit
-
-
-def positive_float(text: str) -> float:
-    import argparse
-    import math
-
-    try:
-        x = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a number of seconds, got {text!r}") from None
-    if not (math.isfinite(x) and x > 0):
-        raise argparse.ArgumentTypeError(f"expected a positive number of seconds, got {text!r}")
-    return x
+from ._batch import failed_exit, is_part_failure, part_error
+from ._common import add_budget_options, add_output_option, budget_from_args, emit, seconds_value
 
 
 def register(sub) -> None:
@@ -30,8 +22,10 @@ def register(sub) -> None:
                                                        'or {"vectors": [[dx, dy], ...]}')
     p.add_argument("--all", action="store_true", help="every minimal polygon up to translation")
     p.add_argument("--method", choices=METHODS, default="mitm", help="search method (default mitm)")
-    p.add_argument("--timeout", metavar="SECONDS", type=positive_float, default=60.0,
-                   help="give up (exit 2) when one search takes longer (default 60)")
+    p.add_argument("--timeout", metavar="SECONDS", type=seconds_value, default=60.0,
+                   help="give up (exit 2) when the search for one part, with the checks of its polygons, "
+                        "takes longer (default 60)")
+    add_budget_options(p)
     add_output_option(p)
     p.set_defaults(func=run)
 
@@ -42,7 +36,7 @@ def run(args) -> int:
     if args.segments is not None:
         seg = parse_segments(read_json(args.segments, "segments file"), f"segments file {args.segments!r}")
         res, arrs = minimal_from_segments(seg, method=args.method, all_solutions=args.all,
-                                          time_limit=args.timeout)
+                                          budget=budget_from_args(args).child(args.timeout, "--timeout"))
         # "method" is what decided (the requested search, or "part-itself" when the part needed none)
         rec = {"exists": bool(arrs), "vertices": arrs[0].to_list() if arrs else None,
                "signs": list(arrs[0].signs) if arrs else None, "order": list(arrs[0].order) if arrs else None,
@@ -52,10 +46,17 @@ def run(args) -> int:
         emit(rec, args)
         return 0
     out = []
+    budget = budget_from_args(args)
     for part in read_parts(args.parts):
-        r = minimal_polygons(part.polygon, all_solutions=args.all, method=args.method,
-                             time_limit=args.timeout)
+        try:
+            r = minimal_polygons(part.polygon, all_solutions=args.all, method=args.method,
+                                 budget=budget.child(args.timeout, "--timeout"))
+        except ShapediamError as exc:
+            if not is_part_failure(exc):
+                raise
+            out.append(part_error(part, exc))
+            continue
         out.append({"name": part.name, "exists": r.exists, "polygons": [q.to_list() for q in r.polygons],
-                    "method": r.result.method, "certified": r.result.certified})
+                    "method": r.result.method, "certified": r.result.certified, "hull_used": part.hull_used})
     emit(out, args)
-    return 0
+    return failed_exit("minimal", out)

@@ -2,22 +2,34 @@
 
 Planner options are passed only to the planners that accept them; giving one
 to another planner, or a value the planner rejects, is exit status 2.
+
+The default planner is ``optimal``. Its search gets ``--search-time-limit``
+seconds (default 10, at most half of ``--time-limit``); past them the plan is
+made by ``suboptimal`` and says so (``"planner": "suboptimal"``,
+``"fallback": {"from": "optimal", "reason": "time limit 10 s"}``).
+``--time-limit`` bounds the whole command (exit 2, nothing written).
 """
 
 from __future__ import annotations
 
 from ..errors import InvalidInputError
 from ..io import read_parts
-from ..planning import PLANNERS, get_planner
-from ._common import add_output_option, emit, positive_float
+from ..planning import DEFAULT_PLANNER, OPTIMAL_SEARCH_LIMIT, PLANNERS, plan_parts
+from ._common import add_budget_options, add_output_option, budget_from_args, emit, positive_float, seconds_value, warn
 
 
 def register(sub) -> None:
     p = sub.add_parser("plan", help="a grasp plan recognising each part (Rao & Goldberg 3.5)")
     p.add_argument("parts", metavar="PARTS", help="parts file (.json)")
     p.add_argument("--eps", type=positive_float, required=True, help="sensor error bound (> 0)")
-    p.add_argument("--planner", default="suboptimal", choices=sorted(PLANNERS),
-                   help="planning algorithm (default suboptimal)")
+    p.add_argument("--planner", default=DEFAULT_PLANNER, choices=sorted(PLANNERS),
+                   help=f"planning algorithm (default {DEFAULT_PLANNER}, falling back to suboptimal when its "
+                        "search passes --search-time-limit)")
+    p.add_argument("--search-time-limit", metavar="SECONDS", type=seconds_value, default=None,
+                   help=f"optimal: seconds the search may take before the plan is made by suboptimal instead "
+                        f"(default {OPTIMAL_SEARCH_LIMIT:g}, and at most half of --time-limit)")
+    p.add_argument("--no-fallback", dest="fallback", action="store_false",
+                   help="optimal: exit 2 when the search passes --search-time-limit instead of falling back")
     p.add_argument("--angle", choices=["sensor", "rotation"], default=None,
                    help="suboptimal: pick angles for sensor margin (default) or rotation margin")
     p.add_argument("--variant", choices=["package", "paper"], default=None,
@@ -26,6 +38,7 @@ def register(sub) -> None:
                    help="optimal: separable (default) or spec; paper-optimal: text (default) or pseudocode")
     p.add_argument("--factor", type=positive_float, default=None,
                    help="paper-optimal: graph join threshold as a multiple of eps (default 1, the paper's G_eps)")
+    add_budget_options(p)
     add_output_option(p)
     p.set_defaults(func=run)
 
@@ -39,9 +52,17 @@ _OPTIONS = {
 }
 
 
+def _leaves(node: dict):
+    """The part lists of a plan tree's leaves (JSON form), depth first."""
+    if "leaf" in node:
+        yield node["leaf"]
+    else:
+        for branch in node["branches"]:
+            yield from _leaves(branch["node"])
+
+
 def run(args) -> int:
     parts = read_parts(args.parts)
-    planner = get_planner(args.planner)
     options = {}
     for key, (flag, planners) in _OPTIONS.items():
         val = getattr(args, key, None)
@@ -50,10 +71,19 @@ def run(args) -> int:
         if args.planner not in planners:
             raise InvalidInputError(f"{flag} applies to --planner {' or '.join(planners)} only, not {args.planner!r}")
         options[key] = val
-    plan = planner(parts, args.eps, **options)
+    if args.planner != "optimal" and (args.search_time_limit is not None or not args.fallback):
+        flag = "--search-time-limit" if args.search_time_limit is not None else "--no-fallback"
+        raise InvalidInputError(f"{flag} applies to --planner optimal only, not {args.planner!r}")
+    search = OPTIMAL_SEARCH_LIMIT if args.search_time_limit is None else args.search_time_limit
+    plan = plan_parts(parts, args.eps, args.planner, search_time_limit=search, fallback=args.fallback,
+                      budget=budget_from_args(args), **options)
     out = plan.to_json()
     out.setdefault("sigma_equivalent", [])
-    # spec.md: a non-convex part is replaced by its hull, and the output says so.
+    # A non-convex part is replaced by its hull, and the output says so.
     out["hull_used"] = [p.name for p in parts if p.hull_used]
+    out.setdefault("warnings", [])
+    if len(parts) > 1 and all(len(set(leaf)) == len(parts) for leaf in _leaves(out["root"])):
+        warn(out, f"the plan tells no part apart: every leaf names all {len(parts)} parts; parts in "
+                  f"sigma_equivalent differ at no eps, the others may at an --eps below {args.eps:g}", "plan")
     emit(out, args)
     return 0

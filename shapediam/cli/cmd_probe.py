@@ -3,8 +3,8 @@
 Near-minimal probe sets for pose refinement (Canny & Paulos, "Optimal Probing
 Strategies"): the initial placement of Section 4.2, then a subset chosen by
 the hitting-set methods of Section 7, re-checked with the exact quality
-``Gamma(S)`` (spec.md). One part (``--name`` or a one-part file) prints an
-object; several parts print a list of objects, one per part.
+``Gamma(S)``. Prints a list with one record per part, also for one part
+(``--name`` or a one-part file); the record is described in ``docs/formats.md``.
 """
 
 from __future__ import annotations
@@ -13,10 +13,8 @@ import math
 
 from ..errors import InvalidInputError, SolverError
 from ..io import read_parts
-from ..probing.displacement import displacement_polytope
-from ..probing.placement import initial_probes
-from ..probing.selection import best_subset_of_size, select_probes, spanning_subset, within_target
-from ._common import add_output_option, emit, finite_float, nonneg_int
+from ._common import (add_budget_options, add_output_option, budget_from_args, emit, nonneg_float, nonneg_int,
+                      positive_float, seed_int, warn)
 
 # Parts with at most this many candidate probes also get the exact MILP.
 MILP_LIMIT = 40
@@ -26,15 +24,16 @@ def register(sub) -> None:
     p = sub.add_parser("probe", help="near-minimal probe set refining a part's pose (Canny & Paulos)")
     p.add_argument("parts", metavar="PARTS", help="parts file (.json)")
     p.add_argument("--name", metavar="N", help="the part to probe (default: every part)")
-    p.add_argument("--sigma", metavar="S", type=finite_float, required=True,
+    p.add_argument("--sigma", metavar="S", type=positive_float, required=True,
                    help="initial pose uncertainty, radius-weighted 2-norm (> 0)")
-    p.add_argument("--eps", metavar="E", type=finite_float, required=True, help="probe reading error (> 0)")
+    p.add_argument("--eps", metavar="E", type=positive_float, required=True, help="probe reading error (> 0)")
     g = p.add_mutually_exclusive_group()
     g.add_argument("--count", metavar="K", type=nonneg_int, help="the best K probes found")
-    g.add_argument("--quality", metavar="Q", type=finite_float, help="the fewest probes found with quality <= Q")
-    g.add_argument("--slack", metavar="F", type=finite_float, default=None,
+    g.add_argument("--quality", metavar="Q", type=positive_float, help="the fewest probes found with quality <= Q")
+    g.add_argument("--slack", metavar="F", type=nonneg_float, default=None,
                    help="the fewest probes found within (1 + F) of the initial quality (default 0.1)")
-    p.add_argument("--seed", type=int, default=0, help="seed of the randomised selection (default 0)")
+    p.add_argument("--seed", type=seed_int, default=0, help="seed of the randomised selection (default 0)")
+    add_budget_options(p)
     add_output_option(p)
     p.set_defaults(func=run)
 
@@ -58,8 +57,13 @@ def _unbounded_reason(placement, S0, n_edges: int) -> str:
     return msg
 
 
-def probe_record(part, sigma: float, eps: float, count=None, quality=None, slack=None, seed=0) -> dict:
-    """The spec's output record for one part."""
+def probe_record(part, sigma: float, eps: float, count=None, quality=None, slack=None, seed=0, budget=None) -> dict:
+    """The output record for one part (``docs/formats.md``, "probe")."""
+    # Imported here so that `shapediam --help` does not load the probing stack.
+    from ..probing.displacement import displacement_polytope
+    from ..probing.placement import initial_probes
+    from ..probing.selection import best_subset_of_size, select_probes, spanning_subset, within_target
+
     if not (math.isfinite(sigma) and sigma > 0):
         raise InvalidInputError(f"--sigma must be > 0, got {sigma}")
     if not (math.isfinite(eps) and eps > 0):
@@ -94,7 +98,7 @@ def probe_record(part, sigma: float, eps: float, count=None, quality=None, slack
                         "reason": S.reason() + "; fewer than three probes never fix a planar pose",
                         "free_direction": S.free_direction.tolist()})
             return rec
-        sel = best_subset_of_size(cand, eps, count, seed=seed)
+        sel = best_subset_of_size(cand, eps, count, seed=seed, budget=budget)
         target = None
     else:
         if quality is not None:
@@ -104,7 +108,7 @@ def probe_record(part, sigma: float, eps: float, count=None, quality=None, slack
             target = max(quality, S0.gamma)
         else:
             target = S0.gamma * (1 + (0.1 if slack is None else slack))
-        sel = select_probes(cand, eps, target, seed=seed, milp_limit=MILP_LIMIT, time_limit=20.0)
+        sel = select_probes(cand, eps, target, seed=seed, milp_limit=MILP_LIMIT, time_limit=20.0, budget=budget)
     chosen = cand.subset(sel.indices)
     S = displacement_polytope(chosen, eps)
     rec.update({"probes": chosen.to_records(), "count": len(chosen), "quality": _quality(S.gamma),
@@ -112,7 +116,7 @@ def probe_record(part, sigma: float, eps: float, count=None, quality=None, slack
                 "proven_minimal": bool(sel.optimal)})
     if target is not None:
         rec["target_quality"] = target
-        # The spec's promise, re-checked on the set actually printed (REL_TOL only).
+        # The documented promise, re-checked on the set actually printed (REL_TOL only).
         met = within_target(S.gamma, quality if quality is not None else target)
         rec["proven_minimal"] = bool(sel.optimal and met)
         if not met:
@@ -130,6 +134,14 @@ def run(args) -> int:
             names = ", ".join(repr(p.name) for p in parts)
             raise InvalidInputError(f"no part named {args.name!r} in {args.parts} (parts: {names})")
         parts = match
-    recs = [probe_record(p, args.sigma, args.eps, args.count, args.quality, args.slack, args.seed) for p in parts]
-    emit(recs[0] if len(recs) == 1 else recs, args)
+    budget = budget_from_args(args)
+    recs = [probe_record(p, args.sigma, args.eps, args.count, args.quality, args.slack, args.seed, budget=budget)
+            for p in parts]
+    # Warnings only once every record is built: a later part's error stays the one line on stderr.
+    for rec in recs:
+        rec.setdefault("warnings", [])
+        if rec.get("initial_count") == 0:  # .get: a per-part error record has no count
+            warn(rec, f"part {rec['name']!r} gets 0 probes: --sigma {args.sigma:g} leaves no edge long enough "
+                      "to hold a probe (see reason); a smaller --sigma places probes", "probe")
+    emit(recs, args)
     return 0

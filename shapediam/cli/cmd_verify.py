@@ -10,8 +10,7 @@ from __future__ import annotations
 
 from ..io import read_parts
 from ..plan import read_plan
-from ..verify import verify_plan
-from ._common import add_output_option, emit, positive_float
+from ._common import add_budget_options, add_output_option, budget_from_args, emit, positive_float
 
 
 def register(sub) -> None:
@@ -21,13 +20,16 @@ def register(sub) -> None:
     p.add_argument("--eps", type=positive_float, default=None, help="sensor error bound (default: the plan's eps)")
     p.add_argument("--no-tolerances", dest="tolerances", action="store_false",
                    help="skip the bisections for rotation_tolerance and noise_tolerance (reported as null)")
+    add_budget_options(p)
     add_output_option(p)
     p.set_defaults(func=run)
 
 
 def run(args) -> int:
+    from ..verify import verify_plan  # networkx: imported only when a plan is verified
+
     parts = read_parts(args.parts)
     plan = read_plan(args.plan)
-    rep = verify_plan(parts, plan, eps=args.eps, tolerances=args.tolerances)
+    rep = verify_plan(parts, plan, eps=args.eps, tolerances=args.tolerances, budget=budget_from_args(args))
     emit(rep.to_json(), args)
     return 0 if rep.correct and rep.orientations_correct is not False else 1

@@ -2,16 +2,33 @@
 
 Each planner is a function ``plan(parts, eps, **options) -> Plan`` in its own
 module; ``PLANNERS`` maps the names ``shapediam plan --planner`` accepts to
-them, imported on first use.
+them, imported on first use. Every planner takes ``time_limit=`` (seconds)
+and ``budget=`` (:class:`shapediam.budget.Budget`).
+
+:func:`plan_parts` is what ``shapediam plan`` runs: the default planner is
+``optimal`` (fewest grasps in the worst case). Its search is exponential in
+the worst case, so it gets ``search_time_limit`` seconds (default
+:data:`OPTIMAL_SEARCH_LIMIT`, and at most half of an overall ``time_limit``);
+when it runs past them, or its tables are predicted to pass the memory limit
+(:mod:`shapediam.budget`), the plan is made by SUBOPTIMAL instead, and the
+plan says so: ``planner`` is ``"suboptimal"`` and ``extras["fallback"]`` is
+``{"from": "optimal", "reason": "time limit 10 s"}`` (or the predicted
+memory and the limit).
 """
 
 from __future__ import annotations
 
+import dataclasses
 import importlib
+import math
 
 from ..errors import InvalidInputError
 
-__all__ = ["PLANNERS", "get_planner"]
+__all__ = ["PLANNERS", "get_planner", "plan_parts", "DEFAULT_PLANNER", "OPTIMAL_SEARCH_LIMIT"]
+
+DEFAULT_PLANNER = "optimal"
+OPTIMAL_SEARCH_LIMIT = 10.0
+"""Seconds the optimal search may run before :func:`plan_parts` falls back to SUBOPTIMAL."""
 
 PLANNERS = {
     "suboptimal": "shapediam.planning.suboptimal:plan",
@@ -33,3 +50,72 @@ def get_planner(name: str):
         if exc.name == mod:
             raise InvalidInputError(f"planner {name!r} is not implemented yet") from None
         raise
+
+
+def plan_parts(parts, eps: float, planner: str = DEFAULT_PLANNER, *, time_limit: float | None = None,
+               search_time_limit: float | None = OPTIMAL_SEARCH_LIMIT, fallback: bool = True,
+               budget=None, **options):
+    """Plan with ``planner``; an optimal search past its time falls back to SUBOPTIMAL.
+
+    Parameters
+    ----------
+    parts : sequence of Part
+    eps : float
+        Sensor error bound (> 0).
+    planner : str
+        A name of :data:`PLANNERS` (default ``"optimal"``).
+    time_limit : float, optional
+        Seconds for the whole request, fallback included;
+        :class:`~shapediam.errors.TimeLimitError` when passed.
+    search_time_limit : float, optional
+        Seconds the optimal search may take before the fallback (``None``:
+        only ``time_limit`` bounds it). With ``time_limit`` it gets at most
+        half of it, so the fallback has time too.
+    fallback : bool
+        ``False``: an optimal search past ``search_time_limit`` raises
+        :class:`~shapediam.errors.TimeLimitError` instead.
+    budget : shapediam.budget.Budget, optional
+        Shared deadline, progress and memory limit.
+    **options
+        Passed to the planner (not to the fallback, which uses its defaults).
+
+    Returns
+    -------
+    Plan
+        After a fallback, ``planner == "suboptimal"`` and
+        ``extras["fallback"] == {"from": "optimal", "reason": "time limit S s"}``.
+    """
+    from ..budget import as_budget, format_bytes, format_seconds
+    from ..errors import ResourceLimitError, TimeLimitError
+
+    if search_time_limit is not None and (isinstance(search_time_limit, bool) or not isinstance(
+            search_time_limit, (int, float)) or not (math.isfinite(search_time_limit) and search_time_limit > 0)):
+        raise InvalidInputError(f"search_time_limit must be a positive number of seconds, got {search_time_limit!r}")
+    b = as_budget(budget, time_limit, "time limit")
+    func = get_planner(planner)
+    if planner != "optimal":
+        return func(parts, eps, budget=b, **options)
+    share = search_time_limit
+    left = b.remaining()
+    if left is not None and fallback:
+        share = left / 2 if share is None else min(share, left / 2)
+    b.check("planning")
+    search = b.child(share, "optimal search time limit") if share is not None else b
+    try:
+        return func(parts, eps, budget=search, **options)
+    except TimeLimitError:
+        b.check("planning (optimal search)")  # the overall limit, when it is the one passed
+        if not fallback or share is None:
+            raise
+        reason = f"time limit {format_seconds(share)}"
+    except ResourceLimitError as exc:
+        # SUBOPTIMAL's tables grow like n G, not the optimal search's n^2 G
+        if not fallback:
+            raise
+        reason = (f"predicted memory {format_bytes(exc.predicted)} above the limit "
+                  f"{format_bytes(exc.limit)}")
+    if b.progress is not None:
+        b.progress(f"shapediam: optimal planner stopped ({reason}); planning with suboptimal instead")
+    out = get_planner("suboptimal")(parts, eps, budget=b)
+    extras = dict(out.extras, fallback={"from": "optimal", "reason": reason})
+    return dataclasses.replace(out, planner="suboptimal", extras=extras)

@@ -23,6 +23,7 @@ import time
 
 import numpy as np
 
+from ..budget import as_budget
 from ..squeeze import transfer_function
 from ..tolerance import BOUNDARY_MARGIN, length_tol
 from .hypotheses import normalize_parts
@@ -51,8 +52,9 @@ def consistent_sets(diams, eps: float, tol: float) -> list[frozenset]:
 
 
 class _Exhaustive:
-    def __init__(self, parts, eps, deadline=None, leaf_rule="single"):
+    def __init__(self, parts, eps, deadline=None, leaf_rule="single", budget=None):
         self.deadline = deadline
+        self.budget = budget
         self.leaf_rule = leaf_rule
         self.parts = normalize_parts(parts)
         self.T = [transfer_function(p.polygon) for p in self.parts]
@@ -103,6 +105,8 @@ class _Exhaustive:
             from .optimal import PlanningTimeout
 
             raise PlanningTimeout("exhaustive search: time limit exceeded")
+        if self.budget is not None and self.calls % 64 == 0:
+            self.budget.tick(self.calls, None, "exhaustive search (states)")
         ps = sorted({p for p, _ in hyps})
         if len(ps) == 1:
             return True
@@ -118,16 +122,19 @@ class _Exhaustive:
 
 
 def exhaustive_length(parts, eps, max_grasps: int = 4, time_limit: float | None = None,
-                      leaf_rule: str = "single") -> int | None:
+                      leaf_rule: str = "single", budget=None) -> int | None:
     """The fewest grasps (first included) of any plan, or None beyond ``max_grasps``.
 
     The first grasp meets the part at any orientation, so it leaves every
     stable orientation of every part possible. ``time_limit`` (seconds)
     raises :class:`~shapediam.planning.optimal.PlanningTimeout`.
     ``leaf_rule="single"``: every leaf names one part; ``"spec"``: a leaf may
-    name parts that are pairwise sigma-equivalent (spec.md's weakest leaf).
+    name parts that are pairwise sigma-equivalent (the weakest leaf a plan may have).
+    ``budget`` (:class:`shapediam.budget.Budget`) adds a shared deadline and
+    progress; its :class:`~shapediam.errors.TimeLimitError` passes through.
     """
-    ex = _Exhaustive(parts, eps, None if time_limit is None else time.perf_counter() + float(time_limit), leaf_rule)
+    ex = _Exhaustive(parts, eps, None if time_limit is None else time.perf_counter() + float(time_limit), leaf_rule,
+                     budget=None if budget is None else as_budget(budget))
     start0 = [(k, 0.0) for k in range(len(ex.T))]
     if len(ex.T) == 1 or (leaf_rule == "spec" and ex.feasible(start0, 0)):
         return 0

@@ -7,7 +7,7 @@ orientations of all parts -- the vertices of the graph of stable diameters
 of Section 3.4 -- are the only states a part can be in between grasps.
 
 A grasp with relative angle ``x`` moves hypothesis ``(P, phi)`` to
-``(P, Gamma_P(phi + x))`` (spec.md) and the sensor reads its diameter to
+``(P, Gamma_P(phi + x))`` (docs/formats.md) and the sensor reads its diameter to
 within ``eps``. This module makes three things exact and finite:
 
 * **candidate angles.** ``x -> Gamma_P(phi + x)`` changes only where
@@ -23,7 +23,7 @@ within ``eps``. This module makes three things exact and finite:
   than ``2 eps`` wide (the maximal cliques of an interval graph of equal-length
   intervals). No strategy, however it uses the reading, can do better than
   continue with one of these windows; :func:`branch_labels` places the
-  branch diameters of spec.md's nearest-diameter rule so that each branch
+  branch diameters of the plan file's nearest-diameter rule so that each branch
   receives exactly one window.
 * **separability.** Two hypotheses of different parts are *inseparable* when
   no grasp sequence ever makes their diameters more than ``2 eps`` apart (the
@@ -79,8 +79,10 @@ def normalize_parts(parts) -> list[Part]:
 
     Unnamed parts are called ``P1``, ``P2``, ...; names must be unique.
     """
+    from ..checks import sequence
+
     out = []
-    for i, p in enumerate(parts):
+    for i, p in enumerate(sequence("parts", parts)):
         if isinstance(p, Part):
             out.append(p)
         elif isinstance(p, Polygon):
@@ -234,9 +236,9 @@ class HypothesisSpace:
         if leaf_rule not in LEAF_RULES:
             raise InvalidInputError(f"leaf_rule must be one of {LEAF_RULES}, got {leaf_rule!r}")
         self.leaf_rule = leaf_rule
-        eps = float(eps)
-        if not math.isfinite(eps) or eps <= 0:
-            raise InvalidInputError(f"eps must be a finite number > 0, got {eps}")
+        from ..checks import positive
+
+        eps = positive("eps", eps)
         self.parts = normalize_parts(parts)
         self.eps = eps
         self.names = tuple(p.name for p in self.parts)
@@ -269,13 +271,8 @@ class HypothesisSpace:
         return out
 
     @cached_property
-    def _cells(self):
-        """Global arrangement of grasp angles over all hypotheses.
-
-        Returns (starts (G,), widths (G,), table (n, G)): cell c is
-        ``[starts[c], starts[c] + widths[c])`` (mod pi) and every angle in it
-        moves hypothesis h to ``table[h, c]``.
-        """
+    def _cell_bounds(self) -> np.ndarray:
+        """``(G,)`` sorted starts of the grasp-angle cells (cheap: no table)."""
         pts = []
         for h in range(self.n):
             T = self.transfer[self.part[h]]
@@ -286,6 +283,39 @@ class HypothesisSpace:
         b = b[keep]
         if len(b) > 1 and b[-1] - b[0] > PI - 1e-12:
             b = b[:-1]
+        return b
+
+    def predicted_bytes(self) -> int:
+        """Peak bytes of the search's tables, predicted from the sizes.
+
+        The larger of :attr:`move_table` (the ``(n, G)`` int64 table plus, for
+        the part with most hypotheses ``n_k``, three ``(n_k, G)`` temporaries)
+        and :attr:`separation_depth` (about 17 bytes per pair and cell: the
+        ``(n, n, G)`` float differences and their absolute values, then the
+        boolean mask with the int64 gather and ``where`` of each iteration),
+        both on top of the ``(n, G)`` table. Measured peaks: 0.96-1.02 times
+        this for ``n = 17 ... 144`` hypotheses (one to ten parts).
+        """
+        G = len(self._cell_bounds)
+        nk = int(np.bincount(self.part).max()) if self.n else 0
+        table = 8 * G * self.n
+        return max(table + 24 * G * nk, table + 8 * G * self.n + 17 * G * self.n * self.n)
+
+    def reserve(self, budget) -> None:
+        """Refuse, through ``budget.reserve``, tables beyond the memory limit (before allocating)."""
+        budget.reserve(self.predicted_bytes(),
+                       f"the optimal planner's tables ({self.n} hypotheses, {len(self._cell_bounds)} "
+                       f"grasp-angle cells, {self.n} x {self.n} x {len(self._cell_bounds)} pair table)")
+
+    @cached_property
+    def _cells(self):
+        """Global arrangement of grasp angles over all hypotheses.
+
+        Returns (starts (G,), widths (G,), table (n, G)): cell c is
+        ``[starts[c], starts[c] + widths[c])`` (mod pi) and every angle in it
+        moves hypothesis h to ``table[h, c]``.
+        """
+        b = self._cell_bounds
         widths = np.diff(np.append(b, b[0] + PI))
         mids = np.remainder(b + 0.5 * widths, PI)
         table = np.empty((self.n, len(b)), np.int64)
@@ -382,7 +412,10 @@ class HypothesisSpace:
         dist[one] = 1
         a_idx = table[:, None, :]
         b_idx = table[None, :, :]
-        for _ in range(n * n):
+        budget = getattr(self, "budget", None)  # set by the planner using this space
+        for it in range(n * n):
+            if budget is not None:
+                budget.tick(it, None, "planning (optimal: separation depths, iterations)")
             nxt = dist[np.broadcast_to(a_idx, (n, n, G)), np.broadcast_to(b_idx, (n, n, G))]
             nxt = np.where(sep_now, 0, nxt)
             cand = 1 + nxt.min(axis=2)
@@ -414,13 +447,16 @@ class HypothesisSpace:
         Parts P, Q are when some stable orientations u of P and v of Q have
         confusable diameters (within ``2 eps``) and no single grasp makes them
         differ by more than ``2 eps`` (an empty resolving set R((u, v)) at
-        threshold ``2 eps``, 3.4) -- the test spec.md's leaves are judged by.
+        threshold ``2 eps``, 3.4) -- the test a plan's leaves are judged by.
         """
         e2 = 2 * (self.eps + self.tol)
         D = self.diameter[self.move_table]
         k = len(self.names)
         out = np.zeros((k, k), bool)
+        budget = getattr(self, "budget", None)
         for a in range(self.n):
+            if budget is not None:
+                budget.tick(a, self.n, "planning (optimal: sigma-equivalent parts)")
             close = np.abs(self.diameter - self.diameter[a]) <= e2
             never = ~np.any(np.abs(D - D[a][None, :]) > e2, axis=1)
             for b in np.nonzero(close & never & (self.part != self.part[a]))[0]:
@@ -435,7 +471,7 @@ class HypothesisSpace:
         ``leaf_rule="separable"``: pairs of different parts that some grasp
         sequence separates (a leaf names several parts only when its
         hypotheses cannot be told apart). ``leaf_rule="spec"``: pairs of parts
-        that are not sigma-equivalent (the weakest leaves spec.md accepts).
+        that are not sigma-equivalent (the weakest leaves a plan may have).
         """
         diff = self.part[:, None] != self.part[None, :]
         if self.leaf_rule == "spec":

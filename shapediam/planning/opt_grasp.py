@@ -33,7 +33,7 @@ Reading of the printed text, where it is silent or inconsistent:
   consistent with whenever one exists -- the "straightforward" on-line part
   the paper does not describe, done as well as the tree allows.
 * ``factor`` sets the graph's join threshold ``factor * eps``: 1 is the
-  paper's ``G_eps``; 2 matches spec.md's reading model (readings within
+  paper's ``G_eps``; 2 matches the package's reading model (readings within
   eps, so diameters ``2 eps`` apart are confusable). Blocks are the threshold
   groups of the table rows (graph.py).
 
@@ -61,9 +61,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..budget import as_budget
 from ..errors import InvalidInputError
 from ..graph import StableDiameterGraph
-from ..plan import GraspNode, Leaf, Plan
+from ..plan import GraspNode, Leaf, Plan, sigma_equivalent_records
 from .hypotheses import branch_labels, normalize_parts
 from ..tolerance import length_tol
 from .optimal import PlanningTimeout
@@ -105,13 +106,18 @@ def _branches(groups, nodes, eps: float, tol: float):
 class _CliqueDP:
     """The DP over all sub-cliques of one maximal clique, on bitmasks."""
 
-    def __init__(self, g: StableDiameterGraph, clique, leaf_rule: str, deadline, leaf_orientations: bool = False):
+    def __init__(self, g: StableDiameterGraph, clique, leaf_rule: str, deadline, leaf_orientations: bool = False,
+                 budget=None):
         self.g = g
+        self.budget = budget
         self.leaf_orientations = leaf_orientations
         self.verts = sorted(clique)
         q = len(self.verts)
         if q > 26:
             raise InvalidInputError(f"OPT_GRASP enumerates 2^q sub-cliques; q = {q} is out of reach")
+        if budget is not None:
+            # h (int64) and the size buckets (a Python int, 8-byte pointer each) per sub-clique
+            budget.reserve(((1 << q) * (8 + 8 + 32)), f"OPT_GRASP's table of 2^{q} sub-cliques")
         self.q = q
         lib = g.library
         self.part = np.array([lib.vertices[v].part_index for v in self.verts])
@@ -155,7 +161,9 @@ class _CliqueDP:
         for i in range(1, q + 1):
             if self.deadline is not None and time.perf_counter() > self.deadline:
                 raise PlanningTimeout("OPT_GRASP: time limit exceeded")
-            for T in by_size[i]:
+            for j, T in enumerate(by_size[i]):
+                if self.budget is not None and j & 0xFF == 0:
+                    self.budget.tick(i, q, "planning (OPT_GRASP, sub-clique size)")
                 if self.is_leaf(T):
                     h[T] = 0
                     continue
@@ -207,7 +215,7 @@ class _CliqueDP:
 
 
 def opt_grasp(parts, eps: float, *, factor: float = 1.0, leaf_rule: str = "text",
-              time_limit: float | None = None, leaf_orientations: bool = False) -> OptGraspResult:
+              time_limit: float | None = None, leaf_orientations: bool = False, budget=None) -> OptGraspResult:
     """Run the printed OPT_GRASP; see the module docstring for the reading used.
 
     Parameters
@@ -220,6 +228,9 @@ def opt_grasp(parts, eps: float, *, factor: float = 1.0, leaf_rule: str = "text"
     leaf_rule : {"text", "pseudocode"}
     time_limit : float, optional
         Seconds; :class:`~shapediam.planning.optimal.PlanningTimeout` when exceeded.
+    budget : shapediam.budget.Budget, optional
+        Shared deadline, progress and memory limit (the ``2^q`` table of each
+        clique is refused beyond the memory limit before it is allocated).
     leaf_orientations : bool
         Write each leaf's vertices as its final orientations, as the DP's tree
         labels them (they are the orientations before the plan's grasps, so a
@@ -230,13 +241,14 @@ def opt_grasp(parts, eps: float, *, factor: float = 1.0, leaf_rule: str = "text"
     parts = normalize_parts(parts)
     g = StableDiameterGraph(parts, eps, factor=factor)
     deadline = None if time_limit is None else time.perf_counter() + float(time_limit)
+    b = as_budget(budget)
     lib = g.library
     groups, nodes, heights = [], [], {}
     subcliques = rows = 0
     cliques = sorted(g.maximal_cliques, key=lambda c: (float(np.min(lib.diameters[list(c)])),
                                                       float(np.max(lib.diameters[list(c)])), min(c)))
     for C in cliques:
-        dp = _CliqueDP(g, C, leaf_rule, deadline, leaf_orientations)
+        dp = _CliqueDP(g, C, leaf_rule, deadline, leaf_orientations, budget=b)
         hC = dp.run()
         subcliques += (1 << dp.q) - 1
         rows += len(dp.rows)
@@ -247,9 +259,9 @@ def opt_grasp(parts, eps: float, *, factor: float = 1.0, leaf_rule: str = "text"
     root = GraspNode(0.0, _branches(groups, nodes, g.eps, length_tol(lib.scale)))
     extras = {"factor": float(factor), "leaf_rule": leaf_rule,
               "clique_heights": [[list(k), v] for k, v in heights.items()],
-              "sigma_equivalent": sorted({tuple(sorted((lib.vertices[u].part, lib.vertices[v].part)))
-                                          for u, v in g.sigma_equivalent_pairs()})}
-    extras["sigma_equivalent"] = [list(p) for p in extras["sigma_equivalent"]]
+              "sigma_equivalent": sigma_equivalent_records(
+                  ((lib.vertices[u].part, lib.vertices[u].phi, lib.vertices[v].part, lib.vertices[v].phi)
+                   for u, v in g.sigma_equivalent_pairs()), lib.names, g.join_threshold)}
     p = Plan(float(eps), "paper-optimal", lib.names, root, extras)
     return OptGraspResult(p, g, heights, subcliques, rows)
 

@@ -23,10 +23,10 @@ This planner searches over exactly those sub-problems
   branches per grasp; a grasp with a child containing the whole state is
   never useful (cost is monotone under inclusion).
 
-The first grasp meets the part at an unknown orientation (spec.md), so the
+The first grasp meets the part at an unknown orientation (docs/formats.md), so the
 root's children are the reading windows of all stable orientations; the
 returned plan's length counts that grasp. Every subtree is itself optimal for
-its state. Readings follow spec.md's model (within ``eps``, nearest-diameter
+its state. Readings follow the package's model (within ``eps``, nearest-diameter
 branch), so diameters up to ``2 eps`` apart are treated as confusable.
 
 "Optimal" is among plans with rotation slack: grasp cells narrower than
@@ -50,15 +50,16 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import ShapediamError
-from ..plan import GraspNode, Leaf, Plan
+from ..budget import Budget, as_budget
+from ..errors import ShapediamError, TimeLimitError
+from ..plan import GraspNode, Leaf, Plan, sigma_equivalent_records
 from .hypotheses import HypothesisSpace
 
 __all__ = ["plan", "OptimalSolver", "PlanningTimeout", "optimal_length", "plan_with_states"]
 
 
-class PlanningTimeout(ShapediamError):
-    """The search exceeded its ``time_limit``."""
+class PlanningTimeout(TimeLimitError):
+    """The search exceeded its ``time_limit`` (a :class:`~shapediam.errors.TimeLimitError`)."""
 
 
 @dataclass
@@ -79,14 +80,18 @@ class OptimalSolver:
         Give up (``None`` costs) beyond this many grasps after a state.
     deadline : float, optional
         ``time.perf_counter()`` value after which :class:`PlanningTimeout` is raised.
+    budget : Budget, optional
+        Time limit and progress (:mod:`shapediam.budget`); its
+        :class:`~shapediam.errors.TimeLimitError` passes through.
     require_split : bool
         Only consider grasps whose reading can split the state (an ablation:
         the printed DP never uses a grasp that splits nothing).
     """
 
     def __init__(self, space: HypothesisSpace, max_grasps: int | None = None, deadline: float | None = None,
-                 require_split: bool = False):
+                 require_split: bool = False, budget: Budget | None = None):
         self.space = space
+        self.budget = budget
         self.require_split = bool(require_split)
         self.max_grasps = int(max_grasps) if max_grasps is not None else max(space.n, 2)
         self.deadline = deadline
@@ -165,6 +170,8 @@ class OptimalSolver:
     def _try(self, key: tuple, k: int) -> bool:
         if self.deadline is not None and time.perf_counter() > self.deadline:
             raise PlanningTimeout("optimal planner: time limit exceeded")
+        if self.budget is not None:
+            self.budget.tick(self.expanded, None, "planning (optimal search, states expanded)")
         opts = []
         for ch in self.expansions(key):
             lbs = [self.lower_bound(c) for c in ch.children]
@@ -239,7 +246,7 @@ def _root(space: HypothesisSpace, solver: OptimalSolver):
 
 def plan(parts, eps, *, max_grasps: int | None = None, time_limit: float | None = None,
          space: HypothesisSpace | None = None, planner_name: str = "optimal",
-         require_split: bool = False, leaf_rule: str = "separable") -> Plan:
+         require_split: bool = False, leaf_rule: str = "separable", budget: Budget | None = None) -> Plan:
     """The shortest grasp plan (worst case, first grasp included) for ``parts``.
 
     Parameters
@@ -251,7 +258,13 @@ def plan(parts, eps, *, max_grasps: int | None = None, time_limit: float | None 
         Largest number of grasps after the first to search (default: the
         number of stable orientations ``n``, the paper's bound of 3.3).
     time_limit : float, optional
-        Seconds; :class:`PlanningTimeout` when exceeded.
+        Seconds; :class:`PlanningTimeout` (a :class:`~shapediam.errors.TimeLimitError`)
+        when exceeded.
+    budget : Budget, optional
+        Time limit, progress and memory limit shared with the caller
+        (:mod:`shapediam.budget`); ``time_limit`` then shortens it. The table of
+        grasp outcomes is predicted from the sizes first and refused with
+        :class:`~shapediam.errors.ResourceLimitError` beyond the memory limit.
     require_split : bool
         Ablation: forbid grasps that split nothing (then the plan may be longer).
     leaf_rule : {"separable", "spec"}
@@ -259,7 +272,7 @@ def plan(parts, eps, *, max_grasps: int | None = None, time_limit: float | None 
         grasp sequence can tell its hypotheses apart. ``"spec"``: stop as soon
         as the parts left are pairwise sigma-equivalent (some pair of their
         stable orientations no single grasp separates), the weakest leaf
-        spec.md and the verifier accept -- and the leaf rule of the printed
+        a plan file and the verifier accept -- and the leaf rule of the printed
         OPT_GRASP, so the two are compared on equal terms.
 
     Returns
@@ -276,11 +289,24 @@ def plan(parts, eps, *, max_grasps: int | None = None, time_limit: float | None 
     continue from. ``tests/test_optimal.py`` checks lengths against
     :mod:`shapediam.planning.exhaustive`.
     """
+    b = as_budget(budget, time_limit, "optimal planner time limit")
     sp = space if space is not None else HypothesisSpace(parts, eps, leaf_rule=leaf_rule)
-    deadline = None if time_limit is None else time.perf_counter() + float(time_limit)
-    solver = OptimalSolver(sp, max_grasps=max_grasps, deadline=deadline, require_split=require_split)
-    root, length, _ = _root(sp, solver)
-    extras = {"sigma_equivalent": [list(p) for p in sp.sigma_equivalent_pairs()], "leaf_rule": sp.leaf_rule,
+    sp.reserve(b)
+    sp.budget = b  # the space's own long loops (separation depths) tick it too
+    solver = OptimalSolver(sp, max_grasps=max_grasps, require_split=require_split, budget=b)
+    try:
+        root, length, _ = _root(sp, solver)
+    except TimeLimitError as exc:
+        if isinstance(exc, PlanningTimeout):
+            raise
+        raise PlanningTimeout(str(exc), exc.limit, exc.what) from None
+    finally:
+        sp.budget = None
+    # Inseparable hypotheses: no grasp sequence puts their diameters more than 2 eps apart.
+    ia, ib = np.nonzero(np.triu(sp.inseparable))
+    sigma = sigma_equivalent_records(((sp.names[sp.part[i]], sp.phi[i], sp.names[sp.part[j]], sp.phi[j])
+                                      for i, j in zip(ia, ib)), sp.names, 2 * sp.eps)
+    extras = {"sigma_equivalent": sigma, "leaf_rule": sp.leaf_rule,
               "states_expanded": solver.expanded, "grasps_tried": solver.tried}
     out = Plan(sp.eps, planner_name, sp.names, root, extras)
     assert out.length == length
@@ -300,7 +326,8 @@ def plan_with_states(parts, eps, **options) -> tuple[Plan, dict, HypothesisSpace
     """
     sp = HypothesisSpace(parts, eps)
     p = plan(parts, eps, space=sp, **options)
-    solver = OptimalSolver(sp, max_grasps=options.get("max_grasps"))
+    solver = OptimalSolver(sp, max_grasps=options.get("max_grasps"),
+                           budget=as_budget(options.get("budget"), options.get("time_limit")))
     windows, valleys = sp.outcomes(np.arange(sp.n))
     for w in windows:
         solver.solve(w, solver.max_grasps)

@@ -14,7 +14,7 @@ Two variants share the code:
   Sub-cliques of one vertex, or with every R(e) empty, end as leaves.
 
 ``variant="package"`` (default) -- the same algorithm made correct for
-  spec.md's reading model. A reading ``D + noise`` with ``|noise| <= eps`` can
+  the package's reading model. A reading ``D + noise`` with ``|noise| <= eps`` can
   be within eps of two stable diameters up to ``2 eps`` apart, so the graph
   joins diameters within ``2 eps`` and ``R(e)`` asks for a difference larger
   than ``2 eps``. A node has one branch per distinct diameter; the child of a
@@ -44,6 +44,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..budget import Budget, as_budget
 from ..errors import InvalidInputError
 from ..graph import PartLibrary, StableDiameterGraph, _atom_interval, _atom_mids, distinct_values, group_by_threshold
 from ..plan import GraspNode, Leaf, Plan
@@ -80,8 +81,9 @@ _LONE_LABEL_OFFSET = 1e-3
 
 class _Builder:
     def __init__(self, graph: StableDiameterGraph, variant: str, angle: str, lookahead: int,
-                 lookahead_states: int = 200):
+                 lookahead_states: int = 200, budget: Budget | None = None):
         self.g = graph
+        self.budget = as_budget(budget)
         self.lib: PartLibrary = graph.library
         self.paper = variant == "paper"
         self.angle = angle
@@ -112,6 +114,7 @@ class _Builder:
         return self._resolve(T, path)
 
     def _resolve(self, T: dict[int, list[int]], path: frozenset):
+        self.budget.tick(self.events["grasps"], None, "planning (suboptimal, grasps placed)")
         vs = sorted(T)
         parts = sorted({self.lib.vertices[v].part_index for v in vs})
         done = len(vs) == 1 if self.paper else len(parts) == 1
@@ -186,6 +189,10 @@ class _Builder:
     # -- choosing the grasp --------------------------------------------------------
     def _atoms(self, vs):
         bps = self.lib.atoms(vs)
+        # migrate_table's (k, G) ints and _splits_all's sorted diameters, gaps,
+        # masks and minima over them: measured 4.1 (k, G) 8-byte arrays at once
+        self.budget.reserve(4 * 8 * len(vs) * max(len(bps), 1),
+                            f"SUBOPTIMAL's table of grasp outcomes ({len(vs)} orientations x {len(bps)} atoms)")
         mids = _atom_mids(bps)
         tab = self.lib.migrate_table(vs, mids)
         return bps, mids, tab
@@ -355,6 +362,7 @@ class _Builder:
                 complete = False
                 break
             expanded += 1
+            self.budget.tick(self.events["grasps"], None, "planning (suboptimal, grasps placed)")
             if budget <= 0 or self._dead.get(S, 0) >= budget:
                 continue
             bps, mids, tab, ok_all, uniq = self._state(S)
@@ -471,7 +479,8 @@ def _distance_to(bps, x) -> float:
 
 def suboptimal(parts, eps: float, *, variant: str = "package", angle: str = "sensor",
                first_grasp: float = 0.0, lookahead: int = 3,
-               lookahead_states: int = 200) -> SuboptimalResult:
+               lookahead_states: int = 200, time_limit: float | None = None,
+               budget: Budget | None = None) -> SuboptimalResult:
     """Run planner SUBOPTIMAL of [1]_, 3.5.1; see the module docstring.
 
     Parameters
@@ -491,6 +500,13 @@ def suboptimal(parts, eps: float, *, variant: str = "package", angle: str = "sen
         Package variant: at most this many sets are expanded by one
         look-ahead search (a set it cannot split within that bound ends in a
         leaf naming its parts, as a set no search can split does).
+    time_limit : float, optional
+        Seconds; :class:`~shapediam.errors.TimeLimitError` when passed.
+    budget : Budget, optional
+        Shared deadline, progress and memory limit (:mod:`shapediam.budget`);
+        the table of grasp outcomes of each set is predicted from its size
+        and refused beyond the memory limit
+        (:class:`~shapediam.errors.ResourceLimitError`).
 
     Returns
     -------
@@ -505,7 +521,8 @@ def suboptimal(parts, eps: float, *, variant: str = "package", angle: str = "sen
             raise InvalidInputError(f"{name} must be a non-negative integer, got {val!r}")
     factor = 1.0 if variant == "paper" else 2.0
     g = StableDiameterGraph(parts, eps, factor=factor)
-    b = _Builder(g, variant, angle, int(lookahead), int(lookahead_states))
+    b = _Builder(g, variant, angle, int(lookahead), int(lookahead_states),
+                 budget=as_budget(budget, time_limit, "suboptimal planner time limit"))
     lib = g.library
     q_prime = max(len(c) for c in g.components)
     if variant == "paper":
@@ -523,7 +540,7 @@ def suboptimal(parts, eps: float, *, variant: str = "package", angle: str = "sen
         root = b._cell_node(float(first_grasp), vs, lib.diameters[vs], {v: [v] for v in vs}, frozenset())
         q_prime = max(len(ch) for ch in cell_children(lib.diameters[vs], eps, lib.scale)[1])
     if len(lib.names) == 1:
-        # Nothing to tell apart: the plan is a root leaf of length 0 (spec.md's
+        # Nothing to tell apart: the plan is a root leaf of length 0 (the plan's
         # length counts grasps needed, and the only part needs none).
         root = Leaf(lib.names)
     sig, confusable = sigma_equivalence_report(g)

@@ -7,14 +7,12 @@ numerical slack derived from :mod:`shapediam.tolerance`.
 
 from __future__ import annotations
 
-import math
 import os
 import sys
 from contextlib import contextmanager
 
 import numpy as np
 
-from ..errors import InvalidInputError
 from ..tolerance import REL_TOL
 
 __all__ = ["SOLVER_TOL", "readonly", "require_positive", "symmetric_halfspaces", "quiet_stdout"]
@@ -38,13 +36,9 @@ def readonly(a) -> np.ndarray:
 
 def require_positive(name: str, value) -> float:
     """``value`` as a float, or :class:`InvalidInputError` naming ``name`` unless finite and > 0."""
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise InvalidInputError(f"{name} must be a number, got {value!r}") from None
-    if not (math.isfinite(v) and v > 0):
-        raise InvalidInputError(f"{name} must be a positive finite number, got {value!r}")
-    return v
+    from ..checks import positive
+
+    return positive(name, value)
 
 
 def symmetric_halfspaces(rows, bound: float) -> np.ndarray:

@@ -263,6 +263,14 @@ def farthest_point(rows, bound: float, method: str = "dual") -> Farthest:
     rank, null = _rank_and_null(rows)
     if rank < 3:
         return Farthest(math.inf, None, null, rank)
+    if bound != 1.0:
+        # S scales linearly with the bound: solve for bound 1 (qhull's and the dual's numbers of
+        # size ~1 whatever eps is) and scale the farthest point back.
+        f = farthest_point(rows, 1.0, method)
+        gamma = f.gamma * bound
+        if not math.isfinite(gamma):
+            raise InvalidInputError(f"Gamma(S) = {f.gamma:.6g} * {bound:.6g} is larger than the largest float")
+        return Farthest(gamma, None if f.point is None else _readonly(f.point * bound), None, 3)
     if method == "brute":
         return farthest_point_bruteforce(rows, bound)
     from scipy.spatial import ConvexHull, HalfspaceIntersection, QhullError
@@ -395,6 +403,9 @@ class DisplacementPolytope:
 
 def displacement_polytope(probes: ProbeSet, eps: float, method: str = "dual") -> DisplacementPolytope:
     """Build ``S`` (eqs. 12-13 of [1]_) and its farthest point ``Gamma(S)``."""
+    from ..checks import instance
+
+    instance("probes", probes, ProbeSet)
     e = require_eps(eps)
     return DisplacementPolytope(probes, e, farthest_point(probes.rows, 2 * e, method=method))
 

@@ -67,6 +67,9 @@ def dual_plane_distance(r) -> float:
 
 def dual_points(probes: ProbeSet, eps: float) -> np.ndarray:
     """``Bound(h)^D`` for the 2k half-spaces: ``+-a_k / (2 eps)``, ``(2k, 3)`` float."""
+    from ..checks import instance
+
+    instance("probes", probes, ProbeSet)
     b = 2 * require_eps(eps)
     return np.vstack([probes.rows, -probes.rows]) / b
 
@@ -126,6 +129,9 @@ def grasp_quality(wrenches) -> float:
 
     Computed by qhull; 0 when the wrenches do not positively span wrench space.
     """
+    from ..checks import array
+
+    wrenches = array("wrenches", wrenches, shape=(None, 3))
     w = np.asarray(wrenches, float).reshape(-1, 3)
     if np.linalg.matrix_rank(w, tol=REL_TOL * max(np.abs(w).max(), np.finfo(float).tiny)) < 3:
         return 0.0

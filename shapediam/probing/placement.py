@@ -146,6 +146,9 @@ def initial_probes(polygon: Polygon, sigma: float, approach=0.0, norm="2", strip
     norm, strip
         See :func:`strip_halfwidth`.
     """
+    from ..checks import instance
+
+    instance("polygon", polygon, Polygon)
     w = strip_halfwidth(sigma, norm, strip)
     n_e = polygon.n
     beta = np.broadcast_to(np.asarray(approach, float), (n_e,))

@@ -20,6 +20,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..checks import rng as _checked_rng
+
 from ..errors import InvalidInputError, SolverError
 from ..polygon import Polygon
 from ..tolerance import REL_TOL
@@ -116,7 +118,12 @@ def random_poses(sigma: float, radius: float, m: int, seed=0, surface: bool = Fa
     ``surface=True``: uniform on its boundary sphere (norm exactly ``sigma``),
     where a strip test is hardest -- the point motion is largest there.
     """
-    rng = np.random.default_rng(seed)
+    from ..checks import integer, positive
+
+    sigma = positive("sigma", sigma)
+    radius = positive("radius", radius, bounded=False)
+    m = integer("m", m, low=0, high=10**8)
+    rng = _checked_rng("seed", seed)
     g = rng.normal(size=(m, 3))
     g /= np.linalg.norm(g, axis=1, keepdims=True)
     u = g * sigma if surface else g * (sigma * rng.random(m) ** (1 / 3))[:, None]
@@ -174,12 +181,15 @@ def monte_carlo(polygon: Polygon, probes: ProbeSet, sigma: float, eps: float, tr
     with random signs, the adversary's favourite. The estimate's weighted
     error is compared with ``Gamma(S)``.
     """
+    from ..checks import integer
+
+    trials = integer("trials", trials, low=1, high=10**8)
     s = require_sigma(sigma)
     e = require_eps(eps)
     S = displacement_polytope(probes, e)
     if not S.bounded:
         raise InvalidInputError("these probes leave S unbounded")
-    rng = np.random.default_rng(seed)
+    rng = _checked_rng("seed", seed)
     poses = random_poses(s, probes.radius, trials, rng)
     err, err_lin, so = np.empty(trials), np.empty(trials), np.empty(trials)
     wrong = 0

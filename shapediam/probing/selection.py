@@ -55,6 +55,9 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from ..checks import rng as _checked_rng
+
+from ..budget import as_budget
 from ..errors import InvalidInputError, SolverError
 from ..tolerance import REL_TOL
 from ._common import SOLVER_TOL, quiet_stdout, readonly, symmetric_halfspaces
@@ -83,6 +86,10 @@ FEAS_TOL = REL_TOL
 
 def within_target(gamma: float, target: float) -> bool:
     """``gamma <= target`` up to the tolerance policy's relative REL_TOL."""
+    from ..checks import real
+
+    gamma = real("gamma", gamma, allow_inf=True)
+    target = real("target", target, allow_inf=True)
     return bool(math.isfinite(gamma) and gamma <= target * (1 + REL_TOL))
 
 
@@ -91,6 +98,9 @@ def sphere_directions(m: int) -> np.ndarray:
 
     Half a sphere suffices: the ranges of ``w`` and ``-w`` coincide.
     """
+    from ..checks import integer
+
+    m = integer("m", m, low=1, high=10**7)
     i = np.arange(m) + 0.5
     z = i / m
     phi = i * math.pi * (3 - math.sqrt(5))
@@ -286,7 +296,7 @@ def _weighted_sample(rng, logw: np.ndarray, size: int) -> np.ndarray:
 
 
 def bronnimann_goodrich(problem: CoverProblem, seed=0, growth: float = 1.25, paired: bool = True,
-                        prune: bool = True, max_total: int | None = None) -> Selection:
+                        prune: bool = True, max_total: int | None = None, budget=None) -> Selection:
     """Bronnimann-Goodrich iterative reweighting for the probe hitting set.
 
     Parameters
@@ -302,10 +312,13 @@ def bronnimann_goodrich(problem: CoverProblem, seed=0, growth: float = 1.25, pai
         reported in ``info["halfspaces"]`` is then the number of half-spaces).
     prune : bool
         Drop redundant groups of the hitting set found.
+    budget : shapediam.budget.Budget, optional
+        Deadline and progress (:class:`~shapediam.errors.TimeLimitError` when passed).
     """
+    bud = as_budget(budget)
     if not paired:
-        return _bg_unpaired(problem, seed, growth, prune)
-    rng = np.random.default_rng(seed)
+        return _bg_unpaired(problem, seed, growth, prune, bud)
+    rng = _checked_rng("seed", seed)
     G = problem.n_groups
     c = min(problem.rank_lower_bound(), G)
     total = 0
@@ -315,6 +328,7 @@ def bronnimann_goodrich(problem: CoverProblem, seed=0, growth: float = 1.25, pai
         rounds = int(math.ceil(4 * c * math.log(max(G / c, 2.0)))) + 4
         for _ in range(rounds):
             total += 1
+            bud.tick(total, None, "selecting probes (Bronnimann-Goodrich rounds)")
             net = _weighted_sample(rng, logw, c)
             ok, f, dirs = problem.verify(net)
             if ok:
@@ -330,13 +344,13 @@ def bronnimann_goodrich(problem: CoverProblem, seed=0, growth: float = 1.25, pai
         c = min(G, max(c + 1, int(math.ceil(c * growth))))
 
 
-def _bg_unpaired(problem: CoverProblem, seed, growth, prune) -> Selection:
+def _bg_unpaired(problem: CoverProblem, seed, growth, prune, bud) -> Selection:
     """BG on the 2k half-space points ``+-a_k`` with one-sided ranges ``s a_k . w >= rho``."""
     from scipy.spatial import ConvexHull, QhullError
 
     if not problem.singletons:
         raise InvalidInputError("the unpaired variant works on single probes, not groups")
-    rng = np.random.default_rng(seed)
+    rng = _checked_rng("seed", seed)
     a = problem.rows
     k = len(a)
     pts = np.vstack([a, -a])  # element j < k: +a_j, else -a_{j-k}
@@ -368,6 +382,7 @@ def _bg_unpaired(problem: CoverProblem, seed, growth, prune) -> Selection:
         rounds = int(math.ceil(4 * c * math.log(max(2 * k / c, 2.0)))) + 4
         for _ in range(rounds):
             total += 1
+            bud.tick(total, None, "selecting probes (Bronnimann-Goodrich rounds)")
             net = _weighted_sample(rng, logw, c)
             ok, w = verify(net)
             if ok:
@@ -388,17 +403,20 @@ def _bg_unpaired(problem: CoverProblem, seed, growth, prune) -> Selection:
         c = min(2 * k, max(c + 1, int(math.ceil(c * growth))))
 
 
-def greedy_deepest_cut(problem: CoverProblem, prune: bool = True, limit: int | None = None) -> Selection:
+def greedy_deepest_cut(problem: CoverProblem, prune: bool = True, limit: int | None = None,
+                       budget=None) -> Selection:
     """Baseline: add the probe (group) cutting deepest along the worst direction.
 
     While ``S'`` is unbounded the score of a group is the largest norm of a
     member row projected on the free subspace; once bounded it is
     ``max |a_k . w|`` for ``w`` towards ``Gamma(S')``. Stops when feasible (or
-    after ``limit`` groups).
+    after ``limit`` groups). ``budget``: deadline and progress.
     """
+    bud = as_budget(budget)
     chosen: list[int] = []
     taken = np.zeros(problem.n_groups, bool)
     while True:
+        bud.tick(len(chosen), problem.n_groups, "selecting probes (greedy)")
         f = problem.gamma(chosen)
         if f.bounded and within_target(f.gamma, problem.target):
             break
@@ -469,7 +487,8 @@ def _solve_cover(problem: CoverProblem, directions, integer: bool, time_limit: f
     return np.asarray(x.value, float), float(prob.value)
 
 
-def exact_milp(problem: CoverProblem, n_directions: int = 64, time_limit: float = 60.0, max_rounds: int = 500):
+def exact_milp(problem: CoverProblem, n_directions: int = 64, time_limit: float = 60.0, max_rounds: int = 500,
+               budget=None):
     """Minimum hitting set by MILP with constraint generation (cvxpy + HiGHS).
 
     Returns
@@ -481,12 +500,21 @@ def exact_milp(problem: CoverProblem, n_directions: int = 64, time_limit: float 
         (with ``info["lower_bound"]`` the last MILP optimum, a valid bound).
     directions : list of (3,) float
         The generated ranges (reusable for :func:`lp_lower_bound`).
+
+    ``time_limit`` ends the search with an unfinished answer, as above;
+    ``budget`` (:class:`shapediam.budget.Budget`) is the caller's deadline:
+    :class:`~shapediam.errors.TimeLimitError` when it passes.
     """
+    bud = as_budget(budget)
     t0 = time.perf_counter()
     dirs = _initial_directions(problem, n_directions)
     lb = problem.rank_lower_bound()
     for rnd in range(1, max_rounds + 1):
+        bud.tick(rnd, max_rounds, "selecting probes (MILP rounds)")
         left = time_limit - (time.perf_counter() - t0)
+        outer = bud.remaining()
+        if outer is not None:
+            left = min(left, outer)
         if left <= 0:
             break
         x, val = _solve_cover(problem, dirs, True, left)
@@ -534,19 +562,27 @@ METHODS = {"bg": bronnimann_goodrich, "greedy": greedy_deepest_cut}
 
 
 def select_probes(probes: ProbeSet, eps: float, target: float, methods=("bg", "greedy"), seed=0,
-                  milp_limit: int = 0, time_limit: float = 30.0) -> Selection:
+                  milp_limit: int = 0, time_limit: float = 30.0, budget=None) -> Selection:
     """The fewest probes found by ``methods`` with ``Gamma <= target``.
 
     ``milp_limit``: also run :func:`exact_milp` when there are at most that
-    many groups. Ties are broken by the lower ``Gamma``.
+    many groups (``time_limit`` seconds: its result is then unproven). Ties
+    are broken by the lower ``Gamma``. ``budget``
+    (:class:`shapediam.budget.Budget`): the caller's deadline and progress,
+    :class:`~shapediam.errors.TimeLimitError` when it passes.
     """
+    from ..checks import instance, positive
+
+    instance("probes", probes, ProbeSet)
+    target = positive("target", target, bounded=False)
+    bud = as_budget(budget)
     problem = CoverProblem(probes, eps, target)
     found = []
     for m in methods:
         fn = METHODS[m]
-        found.append(fn(problem, seed=seed) if m == "bg" else fn(problem))
+        found.append(fn(problem, seed=seed, budget=bud) if m == "bg" else fn(problem, budget=bud))
     if problem.n_groups <= milp_limit:
-        s, _ = exact_milp(problem, time_limit=time_limit)
+        s, _ = exact_milp(problem, time_limit=time_limit, budget=bud)
         if s.feasible:
             found.append(s)
     found = [s for s in found if s.feasible]
@@ -570,6 +606,10 @@ def spanning_subset(probes: ProbeSet, k: int) -> np.ndarray:
     ``k < 3``: each step takes the probe whose row has the largest component
     outside the span of those chosen (ties: lowest index). ``(k,)`` int.
     """
+    from ..checks import instance, integer
+
+    instance("probes", probes, ProbeSet)
+    k = integer("k", k)
     rows = probes.rows
     if k < 0 or k > len(rows):
         raise InvalidInputError(f"cannot choose {k} of {len(rows)} probes")
@@ -586,14 +626,19 @@ def spanning_subset(probes: ProbeSet, k: int) -> np.ndarray:
     return _ro_int(sorted(chosen))
 
 
-def best_subset_of_size(probes: ProbeSet, eps: float, k: int, seed=0, steps: int = 14) -> Selection:
+def best_subset_of_size(probes: ProbeSet, eps: float, k: int, seed=0, steps: int = 14, budget=None) -> Selection:
     """The lowest ``Gamma`` found with ``k`` probes (groups).
 
     With single probes and at most :data:`EXHAUSTIVE_SUBSETS` k-subsets this
     is :func:`best_subset_exhaustive` (exact). Otherwise it starts from the deepest-cut greedy set of size ``k``, then bisects on the
     target (geometric mean of the bracket) with BG and greedy, and fills the
-    best set found up to ``k`` groups by deepest cuts.
+    best set found up to ``k`` groups by deepest cuts. ``budget``: deadline and progress.
     """
+    from ..checks import instance, integer
+
+    instance("probes", probes, ProbeSet)
+    k = integer("k", k)
+    bud = as_budget(budget)
     e = require_eps(eps)
     full = farthest_point(probes.rows, 2 * e)
     if not full.bounded:
@@ -604,8 +649,8 @@ def best_subset_of_size(probes: ProbeSet, eps: float, k: int, seed=0, steps: int
         return replace(sel, target=sel.gamma)
     if base.singletons and math.comb(base.n_groups, k) <= EXHAUSTIVE_SUBSETS:
         # Few candidates: every k-subset is cheaper than the heuristics and exact.
-        return best_subset_exhaustive(probes, e, k)
-    g0 = greedy_deepest_cut(base, prune=False, limit=k)
+        return best_subset_exhaustive(probes, e, k, budget=bud)
+    g0 = greedy_deepest_cut(base, prune=False, limit=k, budget=bud)
     best_groups, best_gamma = list(np.searchsorted(base.labels, g0.groups)), g0.gamma
     lo, hi = full.gamma, best_gamma
     if math.isfinite(hi):
@@ -614,7 +659,7 @@ def best_subset_of_size(probes: ProbeSet, eps: float, k: int, seed=0, steps: int
                 break
             mid = math.sqrt(lo * hi)
             pr = CoverProblem(probes, e, mid)
-            cands = [bronnimann_goodrich(pr, seed=seed), greedy_deepest_cut(pr)]
+            cands = [bronnimann_goodrich(pr, seed=seed, budget=bud), greedy_deepest_cut(pr, budget=bud)]
             cands = [s for s in cands if s.feasible and s.count <= k]
             if cands:
                 s = min(cands, key=lambda s: s.gamma)
@@ -657,13 +702,17 @@ def exhaustive_minimum(probes: ProbeSet, eps: float, target: float, max_size: in
     raise SolverError("no subset is feasible")
 
 
-def best_subset_exhaustive(probes: ProbeSet, eps: float, k: int) -> Selection:
-    """The lowest ``Gamma`` over every ``k``-subset (tiny sets only)."""
+def best_subset_exhaustive(probes: ProbeSet, eps: float, k: int, budget=None) -> Selection:
+    """The lowest ``Gamma`` over every ``k``-subset (tiny sets only); ``budget``: deadline and progress."""
     import itertools
 
+    bud = as_budget(budget)
     e = require_eps(eps)
     best, arg = math.inf, None
-    for comb in itertools.combinations(range(len(probes)), k):
+    total = math.comb(len(probes), k)
+    for j, comb in enumerate(itertools.combinations(range(len(probes)), k)):
+        if (j & 0x3F) == 0:
+            bud.tick(j, total, "trying every probe subset")
         g = farthest_point(probes.rows[list(comb)], 2 * e).gamma
         if g < best:
             best, arg = g, comb
