@@ -100,6 +100,9 @@ ax[0, 0].set_aspect("equal")
 ax[0, 0].set_title("(a) the exact pair (integer vertices)")
 ax[0, 0].set_xlabel("x")
 ax[0, 0].set_ylabel("y")
+# Room above the parts, so the legend covers no edge.
+y0, y1 = ax[0, 0].get_ylim()
+ax[0, 0].set_ylim(y0, y1 + 0.3 * (y1 - y0))
 ax[0, 0].legend(loc="upper left")
 for tf, w, c, ls, name in zip(tfs, (pu, pv), ("C0", "C3"), ("-", "--"), ("P", "Q")):
     ax[0, 1].step(np.degrees(theta), tf.sigma(w + theta), where="post", color=c, ls=ls, label=f"sigma_{name}(phi_{name} + theta)")
