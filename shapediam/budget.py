@@ -35,7 +35,7 @@ import sys
 import time
 from typing import Callable
 
-from .errors import InvalidInputError, ResourceLimitError, TimeLimitError
+from .errors import InvalidInputError, InvalidTypeError, ResourceLimitError, TimeLimitError
 
 __all__ = [
     "Budget",
@@ -83,7 +83,9 @@ def default_memory_limit() -> int:
 
 def format_bytes(n: float) -> str:
     """``"11.6 GiB"``-style size."""
-    n = float(n)
+    from .checks import real
+
+    n = real("n", n, allow_inf=True)
     for unit in ("B", "KiB", "MiB", "GiB", "TiB"):
         if abs(n) < 1024 or unit == "TiB":
             return f"{n:.0f} {unit}" if unit == "B" else f"{n:.1f} {unit}"
@@ -102,6 +104,17 @@ def stderr_progress(message: str) -> None:
         print(message, file=sys.stderr, flush=True)
     except (OSError, ValueError):  # a closed stderr must not stop the work
         pass
+
+
+def _memory_limit(value) -> int:
+    """``memory_limit=`` of a budget as bytes: None (the default), a size string, or a positive number."""
+    if value is None:
+        return default_memory_limit()
+    if isinstance(value, str):
+        return parse_size(value)
+    from .checks import positive
+
+    return int(positive("memory_limit", value, bounded=False))
 
 
 class Budget:
@@ -141,12 +154,15 @@ class Budget:
         self.start = time.monotonic() if _start is None else _start
         self.time_limit = None if time_limit is None else float(time_limit)
         self.deadline = math.inf if time_limit is None else self.start + float(time_limit)
+        from . import checks
+
+        if progress is not None and not callable(progress):
+            raise InvalidTypeError(f"progress must be a callable taking one str, or None, got {type(progress).__name__}")
         self.progress = progress
-        self.memory_limit = default_memory_limit() if memory_limit is None else (
-            parse_size(memory_limit) if isinstance(memory_limit, str) else int(memory_limit))
-        self.label = label
-        self.delay = float(delay)
-        self.interval = float(interval)
+        self.memory_limit = _memory_limit(memory_limit)
+        self.label = str(label)
+        self.delay = checks.nonnegative("delay", delay, bounded=False)
+        self.interval = checks.nonnegative("interval", interval, bounded=False)
         self._parent = _parent
         self._next_report = self.start + self.delay
         self.ticks = 0
@@ -213,6 +229,10 @@ class Budget:
         a child's :class:`TimeLimitError` names the child's label when its own
         limit is the shorter one.
         """
+        if time_limit is not None:
+            from .checks import positive
+
+            time_limit = positive("time_limit", time_limit, bounded=False)
         left = self.remaining()
         mine = time_limit if left is None or (time_limit is not None and time_limit < left) else None
         if mine is None:
@@ -233,6 +253,9 @@ class Budget:
             What needs it, for the message (``"the optimal planner's table of
             grasp outcomes (1000 x 998001)"``).
         """
+        from .checks import nonnegative
+
+        nbytes = nonnegative("nbytes", nbytes, allow_inf=True, bounded=False)  # NaN must not pass as "fits"
         if nbytes > self.memory_limit:
             raise ResourceLimitError(
                 f"{what} would need about {format_bytes(nbytes)}, above the memory limit of "
@@ -248,4 +271,6 @@ def as_budget(budget: Budget | None = None, time_limit: float | None = None, lab
         raise InvalidInputError(f"budget must be a shapediam.budget.Budget, got {type(budget).__name__}")
     if time_limit is None:
         return budget
-    return budget.child(float(time_limit), label)
+    from .checks import positive
+
+    return budget.child(positive("time_limit", time_limit, bounded=False), label)

@@ -252,7 +252,13 @@ def sequence(name: str, value, *, max_len: int | None = None) -> list:
         raise InvalidTypeError(f"{name} must be a list, got {_describe(value)}")
     if max_len is not None and hasattr(value, "__len__") and len(value) > max_len:
         raise InvalidInputError(f"{name} has {len(value)} items, above the limit of {max_len}")
-    return list(value)
+    try:
+        items = list(value)
+    except TypeError:  # an __iter__ that is not one (a class, a broken object)
+        raise InvalidTypeError(f"{name} must be a list, got {_describe(value)}") from None
+    if max_len is not None and len(items) > max_len:  # a generator has no len() until it is read
+        raise InvalidInputError(f"{name} has {len(items)} items, above the limit of {max_len}")
+    return items
 
 
 def require_positive(name: str, value) -> float:

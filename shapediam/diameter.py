@@ -21,7 +21,7 @@ from functools import cached_property
 import numpy as np
 
 from .errors import GeometryError, InvalidInputError
-from .polygon import Polygon
+from .polygon import Polygon, _rot
 from .tolerance import ANGLE_TOL, REL_TOL, mod_2pi
 
 __all__ = ["DiameterFunction", "diameter_function", "width_bruteforce"]
@@ -101,6 +101,32 @@ class DiameterFunction:
             object.__setattr__(self, "_alpha", _ro(mod_2pi(alpha)))
         object.__setattr__(self, "_t", None if perimeters is None else _ro(perimeters))
         object.__setattr__(self, "polygon", polygon)
+
+    @classmethod
+    def _of_polygon(cls, transitions, l, alpha, perimeters, polygon: Polygon) -> "DiameterFunction":
+        """The constructor's checks and fields, for fresh 1-d float arrays from :func:`diameter_function`.
+
+        Skips only the argument conversion (the arrays are new and owned here,
+        so they are made read-only in place rather than copied); every value
+        check the constructor makes is still made, with the same errors.
+        """
+        for name, value in (("transitions", transitions), ("l", l), ("alpha", alpha)):
+            if not np.all(np.isfinite(value)):  # pragma: no cover - Polygon refuses such parts
+                raise InvalidInputError(f"{name} has a non-finite entry (NaN or infinity)")
+        if not np.all(perimeters > 0):  # NaN is not > 0
+            raise InvalidInputError("every perimeter t_j must be a positive number")
+        if not len(transitions) >= 1 or np.any(np.diff(transitions) <= 0) or transitions[0] < 0 or transitions[-1] >= PI:
+            raise InvalidInputError("transitions must increase strictly within [0, pi)")
+        if np.any(l <= 0):
+            raise InvalidInputError("every amplitude l_j must be positive")
+        self = object.__new__(cls)
+        if not (alpha.min() >= 0 and alpha.max() < 2 * PI - ANGLE_TOL):
+            alpha = mod_2pi(alpha)
+        for name, value in (("_phi", transitions), ("_l", l), ("_alpha", alpha), ("_t", perimeters)):
+            value.setflags(write=False)
+            object.__setattr__(self, name, value)
+        object.__setattr__(self, "polygon", polygon)
+        return self
 
     def __setattr__(self, name, value):
         # Immutable after construction; cached_property writes __dict__ directly.
@@ -375,9 +401,9 @@ def diameter_function(polygon) -> DiameterFunction:
     theta = P.edge_directions
     theta = np.where(theta >= 2 * PI - ANGLE_TOL, theta - 2 * PI, theta)
     k0 = int(np.argmin(theta))
-    V = np.roll(V, -k0, axis=0)
-    theta = np.roll(theta, -k0)
-    lengths = np.roll(P.edge_lengths, -k0)
+    V = _rot(V, k0)  # np.roll(., -k0)
+    theta = _rot(theta, k0)
+    lengths = _rot(P.edge_lengths, k0)
     # Edges in [pi - tol, pi) are parallel to orientation 0: they count as
     # upper-run events at (just below) angle 0, not as lower-run events at ~pi.
     is_lower = theta < PI - ANGLE_TOL
@@ -387,13 +413,23 @@ def diameter_function(polygon) -> DiameterFunction:
     new_group = np.empty(n, bool)
     new_group[0] = True
     new_group[1:] = np.diff(ev_sorted) > ANGLE_TOL
-    gid = np.cumsum(new_group) - 1
-    Z = int(gid[-1]) + 1
-    first = np.flatnonzero(new_group)
-    last = np.append(first[1:], n) - 1
-    transitions = np.maximum(ev_sorted[first], 0.0) + 0.0
-    lower_passed = np.cumsum(is_lower[order])[last]
-    upper_passed = np.cumsum(~is_lower[order])[last]
+    if new_group.all():
+        # No two edges parallel: one transition per edge (the general branch
+        # with first = last = gid = arange(n), without its bookkeeping).
+        gid = None
+        transitions = np.maximum(ev_sorted, 0.0) + 0.0
+        lower_passed = np.cumsum(is_lower[order])
+        upper_passed = np.arange(1, n + 1) - lower_passed
+    else:
+        gid = np.cumsum(new_group) - 1
+        Z = int(gid[-1]) + 1
+        first = np.flatnonzero(new_group)
+        last = np.empty_like(first)
+        last[:-1] = first[1:] - 1
+        last[-1] = n - 1
+        transitions = np.maximum(ev_sorted[first], 0.0) + 0.0
+        lower_passed = np.cumsum(is_lower[order])[last]
+        upper_passed = (last + 1) - lower_passed  # the others of the first last + 1 events
     n_lower = int(is_lower.sum())
     hi_idx = n_lower + upper_passed
     hi_idx = np.where(hi_idx >= n, hi_idx - n, hi_idx)
@@ -402,8 +438,9 @@ def diameter_function(polygon) -> DiameterFunction:
     l = np.hypot(u[:, 0], u[:, 1])
     alpha = np.arctan2(u[:, 0], u[:, 1])
     alpha = np.where(alpha < 0, alpha + 2 * PI, alpha) + 0.0  # [0, 2 pi], as mod_2pi would give
-    t = np.bincount(gid, weights=lengths[order], minlength=Z)
-    return DiameterFunction(transitions, l, alpha, perimeters=t, polygon=P)
+    # One edge per transition: bincount's sum would be 0.0 + length, the same number.
+    t = lengths[order] if gid is None else np.bincount(gid, weights=lengths[order], minlength=Z)
+    return DiameterFunction._of_polygon(transitions, l, alpha, t, P)
 
 
 def width_bruteforce(points, phi) -> np.ndarray:

@@ -16,9 +16,11 @@ import contextvars
 import json
 import os
 import re
+import signal
 import stat
 import sys
 import tempfile
+import threading
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -207,7 +209,7 @@ def read_json(path, what: str = "file", max_size=None):
         raise FileFormatError(f"{desc} is not UTF-8 text (byte 0x{data[exc.start]:02x} at offset {exc.start}); "
                               "shapediam files are JSON in UTF-8") from None
     try:
-        return json.loads(text, parse_constant=_reject_constant)
+        return json.loads(text, parse_constant=_reject_constant, object_pairs_hook=_no_duplicate_keys)
     except json.JSONDecodeError as exc:
         raise FileFormatError(f"{desc} is not valid JSON: {exc.msg} at line {exc.lineno} column {exc.colno}") from None
     except RecursionError:
@@ -215,6 +217,18 @@ def read_json(path, what: str = "file", max_size=None):
         raise FileFormatError(f"{desc} is nested too deeply to be a shapediam file") from None
     except ValueError as exc:
         raise FileFormatError(f"{desc}: {exc}") from None
+
+
+def _no_duplicate_keys(pairs):
+    """A JSON object as a dict; a key given twice is refused (json would silently keep the last one)."""
+    obj = dict(pairs)
+    if len(obj) != len(pairs):
+        seen = set()
+        for key, _ in pairs:
+            if key in seen:
+                raise ValueError(f"key {key!r} appears twice in one object")
+            seen.add(key)
+    return obj
 
 
 def _reject_constant(name):
@@ -269,7 +283,7 @@ def _is_number(x) -> bool:
 
 def read_parts(path) -> list[Part]:
     """Read a parts file (``docs/formats.md``, "Parts file") into named polygons."""
-    return parse_parts(read_json(path, "parts file"), f"parts file {str(path)!r}")
+    return parse_parts(read_json(path, "parts file"), _describe(path, "parts file"))
 
 
 def parts_to_json(parts) -> dict:
@@ -362,6 +376,19 @@ def _temp_prefix(name: str, name_max: int) -> str:
     return f".{stem}."
 
 
+def _is_dir(folder: Path, shown: str) -> bool:
+    """Whether ``folder`` is a folder; a path the OS refuses to look at (ENAMETOOLONG, ELOOP, EACCES) is an OutputError.
+
+    ``Path.is_dir`` lets ENAMETOOLONG through as a bare OSError (a traceback in the command).
+    """
+    try:
+        return stat.S_ISDIR(os.stat(folder).st_mode)
+    except (FileNotFoundError, NotADirectoryError):
+        return False
+    except OSError as exc:
+        raise OutputError(f"cannot write {shown!r}: {exc.strerror or exc}") from None
+
+
 def _write_all(fd: int, data: bytes) -> None:
     view = memoryview(data)
     while view:
@@ -378,7 +405,10 @@ def write_bytes_atomic(path, data: bytes, make_parents: bool = False) -> None:
       the OS allows, its owner and group; a new one gets the mode ``open()``
       would give it.
     - A symbolic link is followed: its target is what gets replaced (or
-      written through), the link stays a link.
+      written through), the link stays a link. A link to one of this
+      process's open descriptors (``/dev/stdout``, ``/dev/fd/N``,
+      ``/proc/self/fd/N``) is written into that descriptor, never replaced
+      or reopened (``-o /dev/stdout >> log`` appends to the log).
     - Anything else (a device such as ``/dev/null``, a FIFO) is opened and
       written through, never replaced.
 
@@ -397,8 +427,11 @@ def write_bytes_atomic(path, data: bytes, make_parents: bool = False) -> None:
     shown = os.fspath(path)
     p = Path(path)
     if make_parents:
-        p.parent.mkdir(parents=True, exist_ok=True)
-    if p.parent.is_dir():
+        try:
+            p.parent.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise OutputError(f"cannot write {shown!r}: {exc.strerror or exc}") from None
+    if _is_dir(p.parent, shown):
         _check_name_length(p, shown)
     try:
         is_link = stat.S_ISLNK(os.lstat(p).st_mode)
@@ -406,6 +439,11 @@ def write_bytes_atomic(path, data: bytes, make_parents: bool = False) -> None:
         is_link = False
     except OSError as exc:
         raise OutputError(f"cannot write {shown!r}: {exc.strerror or exc}") from None
+    if is_link:
+        fd_behind = _own_descriptor_behind(p)
+        if fd_behind is not None:
+            _write_to_descriptor(fd_behind, data, shown)
+            return
     target = Path(os.path.realpath(p)) if is_link else p
     try:
         st = os.stat(target)
@@ -419,14 +457,22 @@ def write_bytes_atomic(path, data: bytes, make_parents: bool = False) -> None:
         _write_through(target, data, shown)
         return
     folder = target.parent
-    if not folder.is_dir():
+    if not _is_dir(folder, shown):
         raise OutputError(f"cannot write {shown!r}: folder {str(folder)!r} does not exist")
     name_max = _check_name_length(target, shown)
+    # SIGINT/SIGTERM are deferred from just before the temporary exists until the block that removes it
+    # is entered; else a signal landing between mkstemp and ``try`` would leave the temporary behind.
+    held = _hold_signals()
     try:
         fd, tmp = tempfile.mkstemp(prefix=_temp_prefix(target.name, name_max), suffix=".tmp", dir=folder)
     except OSError as exc:
+        _release_signals(held)
         raise OutputError(f"cannot write {shown!r}: {exc.strerror or exc}") from None
+    except BaseException:
+        _release_signals(held)
+        raise
     try:
+        _release_signals(held)  # a signal held back is raised here, inside the cleanup's reach
         if st is not None:
             _copy_owner(fd, st)
         # mkstemp makes the file 0600: keep the replaced file's mode, or give a new one what open() would.
@@ -448,6 +494,44 @@ def write_bytes_atomic(path, data: bytes, make_parents: bool = False) -> None:
         raise
 
 
+_HELD_SIGNALS = tuple(getattr(signal, name) for name in ("SIGINT", "SIGTERM") if hasattr(signal, name))
+
+
+def _hold_signals():
+    """Defer SIGINT and SIGTERM while the temporary is being made; what :func:`_release_signals` needs, or None.
+
+    Only signals with a Python handler (Ctrl-C's KeyboardInterrupt, the command's SIGTERM handler) are
+    deferred: their handler is swapped for one that only records the signal. Blocking the signal at the
+    OS level would not do: another thread (numpy's BLAS threads) takes a process-directed signal and the
+    Python handler still runs in the main thread at once.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        return None
+    pending: list[int] = []
+    saved = {}
+    try:
+        for signum in _HELD_SIGNALS:
+            handler = signal.getsignal(signum)
+            if callable(handler):
+                saved[signum] = handler
+                signal.signal(signum, lambda n, frame: pending.append(n))
+    except (OSError, ValueError):
+        _release_signals((saved, pending))
+        return None
+    return saved, pending
+
+
+def _release_signals(held) -> None:
+    """Put the handlers back; a signal that came meanwhile is raised again now, so its handler runs here."""
+    if held is None:
+        return
+    saved, pending = held
+    for signum, handler in saved.items():
+        signal.signal(signum, handler)
+    for signum in dict.fromkeys(pending):
+        signal.raise_signal(signum)
+
+
 def _copy_owner(fd: int, st: os.stat_result) -> None:
     """Give the temporary file the replaced file's owner and group, as far as we are allowed."""
     for uid, gid in ((st.st_uid, st.st_gid), (-1, st.st_gid)):
@@ -456,6 +540,49 @@ def _copy_owner(fd: int, st: os.stat_result) -> None:
             return
         except OSError:
             continue
+
+
+_FD_FOLDER = re.compile(r"/proc/(\d+)(?:/task/\d+)?/fd")
+
+
+def _own_descriptor_behind(p: Path) -> int | None:
+    """The descriptor N when the symbolic links of ``p`` lead to this process's ``/proc/PID/fd/N``, else None.
+
+    ``/dev/stdout``, ``/dev/stderr`` and ``/dev/fd/N`` are such links. Their final link names the file
+    the descriptor has open (``>> log.txt``: log.txt): replacing that file, or reopening it (offset 0,
+    no append), would destroy it, so the output is written into the open descriptor, as a shell does.
+    """
+    current = os.fspath(p)
+    for _ in range(40):  # the kernel's own limit on link chains
+        try:
+            if not stat.S_ISLNK(os.lstat(current).st_mode):
+                return None
+            folder = os.path.realpath(os.path.dirname(current) or ".")
+            link = os.readlink(current)
+        except OSError:
+            return None
+        m = _FD_FOLDER.fullmatch(folder)
+        name = os.path.basename(current)
+        if m and int(m.group(1)) == os.getpid() and name.isdigit():
+            return int(name)
+        current = os.path.join(os.path.dirname(current), link)
+    return None
+
+
+def _write_to_descriptor(fd: int, data: bytes, shown: str) -> None:
+    """Write into an already open descriptor of this process (after what Python buffered for it)."""
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            if stream is not None and stream.fileno() == fd:
+                stream.flush()
+        except (OSError, ValueError, AttributeError):
+            pass
+    try:
+        _write_all(fd, data)
+    except OSError as exc:
+        if fd == 1:
+            _silence_stdout()
+        raise OutputError(f"cannot write {shown!r}: {exc.strerror or exc}") from None
 
 
 def _write_through(target, data: bytes, shown: str) -> None:

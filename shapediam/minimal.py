@@ -10,18 +10,24 @@ of ``t_j`` on one side: a sign ``eps_j = +-1`` with
 and the signed vectors sorted by angle are its edges. So deciding whether a
 minimal polygon exists (MPFD, Theorem 5 of [1]_) and arranging non-parallel
 segments into a convex polygon (MPFS, Lemma 4) are the same signed-sum
-problem on vectors ``v_j``. Three exact methods decide it:
+problem on vectors ``v_j``. These methods decide it:
 
 * ``"brute"`` -- all ``2^(n-1)`` sign choices (``eps_0 = +1``; ``-eps`` is the
   point reflection), vectorised over the low bits;
 * ``"mitm"`` -- meet in the middle: sums of the two halves, sorted and matched,
   ``O(2^(n/2) n)``;
-* ``"milp"`` -- a mixed-integer feasibility program through cvxpy and HiGHS.
+* ``"milp"`` -- a mixed-integer feasibility program through cvxpy and HiGHS;
+* ``"dp"`` -- integer segments: a bitset dynamic programme over the sums
+  (one Python integer shifted per segment), ``O(n * range of the sums)`` bits;
+* ``"schroeppel-shamir"`` -- integer segments: meet in the middle's
+  ``O(2^(n/2))`` time in ``O(2^(n/4))`` memory;
+* ``"auto"`` (the default) -- :func:`choose_method` picks one of dp, mitm and
+  schroeppel-shamir from the sizes of the sums and the memory limit.
 
 No answer is trusted unchecked: every returned sign choice is verified
 exactly (Python ints for integer vectors) or within the tolerance policy
 (floats); a MILP solution that fails the check is cut off and the program
-re-solved. "No" answers of brute and mitm are exhaustive; a MILP "no" is the
+re-solved. "No" answers of brute, mitm, dp and schroeppel-shamir are exhaustive; a MILP "no" is the
 solver's word only and is reported with ``certified=False``.
 
 A closing choice can never survive flipping one sign (that adds ``2 v_j``), so
@@ -40,12 +46,12 @@ import os
 import sys
 import warnings
 from contextlib import contextmanager
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from fractions import Fraction
 
 import numpy as np
 
-from .budget import Budget, as_budget
+from .budget import Budget, as_budget, format_bytes
 from .diameter import DiameterFunction, diameter_function
 from .errors import GeometryError, InvalidInputError, SolverError, TimeLimitError
 from .polygon import Polygon
@@ -54,7 +60,10 @@ from .tolerance import ANGLE_TOL, REL_TOL
 
 __all__ = [
     "METHODS",
+    "INTEGER_METHODS",
+    "ALL_METHODS",
     "MinimalResult",
+    "choose_method",
     "SolverTimeout",
     "closing_signs",
     "problem_from_diameter",
@@ -69,7 +78,10 @@ __all__ = [
     "signs_residual",
 ]
 
-METHODS = ("brute", "mitm", "milp")
+METHODS = ("brute", "mitm", "milp", "auto")
+# exact methods for integer segments only (``"auto"`` picks them when they pay; see choose_method)
+INTEGER_METHODS = ("dp", "schroeppel-shamir")
+ALL_METHODS = METHODS + INTEGER_METHODS
 # Parts with a coordinate above 2^1000 (~1e301) are solved at unit size (see minimal_polygons).
 _LARGE_PART = math.ldexp(1.0, 1000)
 _INT64_SAFE = 2**62
@@ -93,7 +105,7 @@ class MinimalResult:
     method : str
     certified : bool
         True when the answer is proven: a "yes" always is (its signs were
-        checked); a "no" is when the method was exhaustive (brute, mitm).
+        checked); a "no" is when the method was exhaustive (brute, mitm, dp, schroeppel-shamir).
     rejected : int
         Solver candidates that failed the exact check and were cut off.
     """
@@ -188,9 +200,12 @@ def _signs_from_bits(bits: int, n: int, lead: int = 1) -> tuple:
 
 def _subset_sums(vec: np.ndarray) -> np.ndarray:
     """All ``2^m`` signed sums of the rows of ``vec`` (bit k = sign of row k)."""
-    sums = np.zeros((1, vec.shape[1]), dtype=vec.dtype)
+    # one allocation, filled by doubling in place (the order of np.concatenate([s - v, s + v]) at each step)
+    sums = np.zeros((2 ** len(vec), vec.shape[1]), dtype=vec.dtype)
     for k in range(len(vec)):
-        sums = np.concatenate([sums - vec[k], sums + vec[k]])
+        size = 1 << k
+        np.add(sums[:size], vec[k], out=sums[size:2 * size])
+        sums[:size] -= vec[k]
     return sums
 
 
@@ -270,22 +285,47 @@ def _mitm(seg: Segments, all_solutions: bool, bud: Budget) -> MinimalResult:
     bud.reserve(40 * (2 ** (m1 - 1) + 2**m2), f"meet in the middle's tables of 2^{m1 - 1} and 2^{m2} sums")
     bud.tick(None, None, "meet in the middle (building the half sums)")
     vec = arr if arr is not None else seg.normalized  # unit-sized floats: no overflow in the sums
-    A = _subset_sums(vec[1:m1]) + vec[0]  # (2^(m1-1), 2)
-    B = -_subset_sums(vec[m1:])  # need A == B
     pairs = []
     if arr is not None:
-        lo = np.minimum(A.min(axis=0), B.min(axis=0))
-        span = np.maximum(A.max(axis=0), B.max(axis=0)) - lo + 1
-        if int(span[0]) * int(span[1]) < _INT64_SAFE:
+        # The key of a sum is (x - lo_x) span_y + (y - lo_y), lo and span the range of both
+        # halves' sums. That range is exact from the vectors (each coordinate's extreme is one
+        # sign choice), and the key is linear: the keys are the subset sums of the per-vector
+        # keys x span_y + y, shifted, built as one int64 column rather than from (2^m, 2) tables.
+        V = seg.vectors
+        lo, hi = [], []
+        for c in (0, 1):
+            ra = sum(abs(r[c]) for r in V[1:m1])
+            rb = sum(abs(r[c]) for r in V[m1:])
+            lo.append(min(V[0][c] - ra, -rb))
+            hi.append(max(V[0][c] + ra, rb))
+        span = (hi[0] - lo[0] + 1, hi[1] - lo[1] + 1)
+        if span[0] * span[1] >= _INT64_SAFE:
+            return _mitm_python(seg, m1, all_solutions, bud)
+        vk = [x * span[1] + y for x, y in V]
+        off = lo[0] * span[1] + lo[1]
+        if sum(abs(k) for k in vk) + abs(off) < _INT64_SAFE:
+            kcol = np.array(vk, dtype=np.int64).reshape(-1, 1)
+            ka = _subset_sums(kcol[1:m1])[:, 0]
+            ka += vk[0] - off
+            kb = _subset_sums(kcol[m1:])[:, 0]
+            np.negative(kb, out=kb)
+            kb -= off
+        else:  # per-vector keys beyond int64 though the shifted ones fit: from the (2^m, 2) tables
+            A = _subset_sums(vec[1:m1])
+            A += vec[0]
+            B = _subset_sums(vec[m1:])
+            np.negative(B, out=B)
             ka = (A[:, 0] - lo[0]) * span[1] + (A[:, 1] - lo[1])
             kb = (B[:, 0] - lo[0]) * span[1] + (B[:, 1] - lo[1])
-        else:
-            return _mitm_python(seg, m1, all_solutions, bud)
-        # Sorting the bare keys is several times faster than argsort; the few
-        # common keys are then located by a linear scan each.
+            del A, B
+        # Sorting the bare keys is several times faster than argsort (and sorted
+        # queries make searchsorted cache friendly); the few common keys are
+        # then located by a linear scan each.
         kas, kbs = np.sort(ka), np.sort(kb)
         pos = np.minimum(np.searchsorted(kbs, kas), len(kbs) - 1)
         common = np.unique(kas[kbs[pos] == kas])
+        if not all_solutions:
+            common = common[:1]  # one certificate: the smallest common key, as before
         if len(common) <= 64:
             groups = [(np.flatnonzero(ka == c), np.flatnonzero(kb == c)) for c in common]
         else:
@@ -309,6 +349,10 @@ def _mitm(seg: Segments, all_solutions: bool, bud: Budget) -> MinimalResult:
             if pairs and not all_solutions:
                 break
     else:
+        A = _subset_sums(vec[1:m1])  # (2^(m1-1), 2)
+        A += vec[0]
+        B = _subset_sums(vec[m1:])
+        np.negative(B, out=B)  # need A == B
         tol = seg.normalized_closure_tol
         w = np.array([math.cos(1.0), math.sin(1.0)])
         pa, pb = A @ w, B @ w
@@ -371,6 +415,254 @@ def _mitm_python(seg: Segments, m1: int, all_solutions: bool, bud: Budget) -> Mi
                     return _finish(seg, sols, all_solutions, "mitm", True, bud=bud)
             bud.tick(len(sols), None, "meet in the middle in exact integers (solutions)")
     return _finish(seg, sols, all_solutions, "mitm", True, bud=bud)
+
+
+# -- bitset dynamic programme ------------------------------------------------------------
+def _dp_layout(seg: Segments):
+    """The bitset DP's layout for integer segments, or None for floats.
+
+    Each vector is turned to point into the upper half plane (``w_i = o_i v_i``,
+    x > 0, or x = 0 and y > 0); a sign choice closes exactly when a subset of
+    the ``w_i`` sums to half their total ``T``. A sum ``S`` is bit
+    ``S_x W + S_y - y_lo`` (``y_lo``, ``W``: the range of subset y sums), so
+    adding ``w_i`` shifts the bitset left by ``w_ix W + w_iy > 0`` and sums past
+    the target never come back: ``target + 1`` bits suffice.
+
+    Returns ``(orient, shifts, start, target)`` with ``target = None`` when a
+    coordinate of ``T`` is odd (no subset can reach ``T / 2``).
+    """
+    if not seg.exact:
+        return None
+    orient = [1 if (x > 0 or (x == 0 and y > 0)) else -1 for x, y in seg.vectors]
+    w = [(o * x, o * y) for o, (x, y) in zip(orient, seg.vectors)]
+    y_lo = sum(y for _, y in w if y < 0)
+    y_hi = sum(y for _, y in w if y > 0)
+    W = y_hi - y_lo + 1
+    shifts = [x * W + y for x, y in w]
+    tx, ty = sum(x for x, _ in w), sum(y for _, y in w)
+    start = -y_lo
+    if tx % 2 or ty % 2:
+        return orient, shifts, start, None
+    return orient, shifts, start, (tx // 2) * W + (ty // 2 - y_lo)
+
+
+def _dp_bytes(n: int, target) -> float:
+    """Peak memory of the DP: one bitset of ``target + 1`` bits kept per segment (for the certificates)."""
+    if target is None:
+        return 0.0
+    return math.inf if target.bit_length() > 1000 else (n + 2) * ((target + 1) / 8 + 64)
+
+
+def _dp(seg: Segments, all_solutions: bool, bud: Budget, layout=None) -> MinimalResult:
+    n = seg.n
+    lay = _dp_layout(seg) if layout is None else layout
+    if lay is None:
+        raise InvalidInputError("the bitset DP needs integer segments; use mitm, brute or milp for floats")
+    orient, shifts, start, target = lay
+    if target is None:  # a coordinate of the total is odd: no half, no closing choice (exhaustive)
+        return _finish(seg, [], all_solutions, "dp", True, bud=bud)
+    bits = f"{target + 1}" if target.bit_length() <= 40 else f"about 2^{target.bit_length()}"
+    bud.reserve(_dp_bytes(n, target), f"the bitset DP's {n} bitsets of {bits} bits")
+    mask = (1 << (target + 1)) - 1
+    reach = [1 << start]  # reach[k]: the subset sums of w_0 .. w_(k-1)
+    for k, d in enumerate(shifts):
+        bud.tick(k, n, "bitset DP (segments)")
+        r = reach[-1]
+        reach.append(r | ((r << d) & mask))
+    if not (reach[n] >> target) & 1:
+        return _finish(seg, [], all_solutions, "dp", True, bud=bud)
+
+    def signs(taken):  # taken: bit k set when w_k is in the half
+        s = [orient[k] * (1 if (taken >> k) & 1 else -1) for k in range(n)]
+        return tuple(s) if s[0] == 1 else tuple(-x for x in s)  # segment 0 along +v_0, as the others report
+
+    sols = []
+    stack = [(n, target, 0)]  # walk back: at step k the sum p is reachable from w_0 .. w_(k-1)
+    steps = 0
+    while stack:
+        k, p, taken = stack.pop()
+        steps += 1
+        if (steps & 0xFF) == 0:
+            bud.tick(len(sols), None, "bitset DP (certificates)")
+        if k == 0:
+            s = signs(taken)
+            if _check(seg, s):
+                sols.append(s)
+                if not all_solutions:
+                    break
+            continue
+        r = reach[k - 1]
+        q = p - shifts[k - 1]
+        if q >= 0 and (r >> q) & 1:
+            stack.append((k - 1, q, taken | (1 << (k - 1))))
+        if (r >> p) & 1:
+            stack.append((k - 1, p, taken))
+    return _finish(seg, sols, all_solutions, "dp", True, bud=bud)
+
+
+# -- Schroeppel-Shamir -------------------------------------------------------------------
+def _ss_keys(seg: Segments):
+    """One int64 key per segment, additive and injective on signed sums, or None.
+
+    ``k_i = x_i W + y_i`` with ``W = sum |y_i| + 1``: a signed sum of keys is
+    zero exactly when the signed sum of the vectors is (``|S_y| < W``).
+    """
+    if not seg.exact:
+        return None
+    W = sum(abs(y) for _, y in seg.vectors) + 1
+    keys = [x * W + y for x, y in seg.vectors]
+    if sum(abs(k) for k in keys) >= _INT64_SAFE:
+        return None
+    return np.array(keys, dtype=np.int64)
+
+
+def _ss_bytes(n: int) -> float:
+    """Peak memory of :func:`_ss`: four quarter tables and about 2^(n/4) pairs per residue, 8-byte words."""
+    q = -(-(n - 1) // 4)
+    return 8 * (12 * 2**q + 16 * 2**q * 4) + 65536
+
+
+def _quarter_sums(k: np.ndarray) -> np.ndarray:
+    return _subset_sums(k.reshape(-1, 1))[:, 0] if len(k) else np.zeros(1, np.int64)
+
+
+def _pairs_with_residue(X, Y, order_y, start_y, count_y, M, r):
+    """Indices ``(i, j)`` of all pairs with ``X[i] + Y[j] = r (mod M)``."""
+    g = (r - X) % M
+    cnt = count_y[g]
+    tot = int(cnt.sum())
+    if tot == 0:
+        return np.zeros(0, np.int64), np.zeros(0, np.int64)
+    i = np.repeat(np.arange(len(X)), cnt)
+    first = np.cumsum(cnt) - cnt  # where each i's run starts in the output
+    j = order_y[np.repeat(start_y[g] - first, cnt) + np.arange(tot)]
+    return i, j
+
+
+def _ss(seg: Segments, all_solutions: bool, bud: Budget) -> MinimalResult:
+    """Schroeppel and Shamir's time-memory trade-off, in its modular form.
+
+    The free rows 1..n-1 form four quarters with signed sums ``A`` (row 0
+    added), ``B``, ``C``, ``D``; a closing choice is ``a + b + c + d = 0`` on
+    the keys of :func:`_ss_keys`. For each residue ``r`` modulo ``M ~ 2^(n/4)``
+    only the pairs with ``a + b = r`` and ``c + d = -r (mod M)`` are formed
+    (about ``2^(n/4)`` each) and matched by sorting, so the memory is
+    ``O(2^(n/4))`` against meet in the middle's ``O(2^(n/2))``, for the same
+    ``O(2^(n/2))`` pairs in total. Exhaustive: every residue is visited.
+    """
+    n = seg.n
+    if n == 1:
+        return MinimalResult(False, (), "schroeppel-shamir", True)
+    keys = _ss_keys(seg)
+    if keys is None:
+        raise InvalidInputError("Schroeppel-Shamir needs integer segments whose sums fit in int64")
+    free = n - 1
+    sizes = [free // 4 + (1 if t < free % 4 else 0) for t in range(4)]
+    cuts = np.cumsum([1] + sizes)
+    bud.reserve(_ss_bytes(n), f"Schroeppel-Shamir's quarter tables of 2^{max(sizes)} sums")
+    bud.tick(None, None, "Schroeppel-Shamir (quarter sums)")
+    Q = [_quarter_sums(keys[cuts[t]:cuts[t + 1]]) for t in range(4)]
+    Q[0] = Q[0] + keys[0]
+    # odd, so that keys sharing a power of two (all even, say) still spread over the residues
+    M = max(1, int(round(math.sqrt(len(Q[0]) * len(Q[1]) * len(Q[2]) * len(Q[3])) ** 0.5))) | 1
+
+    def grouped(Y):
+        res = Y % M
+        order = np.argsort(res, kind="stable")
+        start = np.searchsorted(res[order], np.arange(M))
+        count = np.diff(np.append(start, len(Y)))
+        return order, start, count
+
+    gB, gD = grouped(Q[1]), grouped(Q[3])
+    sols = []
+    for r in range(M):
+        bud.tick(r, M, "Schroeppel-Shamir (residues)")
+        ia, ib = _pairs_with_residue(Q[0], Q[1], *gB, M, r)
+        if len(ia) == 0:
+            continue
+        ic, id_ = _pairs_with_residue(Q[2], Q[3], *gD, M, (-r) % M)
+        if len(ic) == 0:
+            continue
+        bud.reserve(48 * (len(ia) + len(ic)), "Schroeppel-Shamir's pairs of one residue")
+        left = Q[0][ia] + Q[1][ib]
+        right = -(Q[2][ic] + Q[3][id_])
+        ol = np.argsort(left, kind="stable")
+        ls = left[ol]
+        pos = np.minimum(np.searchsorted(ls, right), len(ls) - 1)
+        hits = np.flatnonzero(ls[pos] == right)
+        for h in hits:
+            lo = np.searchsorted(ls, right[h], side="left")
+            hi = np.searchsorted(ls, right[h], side="right")
+            for u in ol[lo:hi]:
+                bud.tick(len(sols), None, "Schroeppel-Shamir (matching pairs)")
+                idx = (int(ia[u]), int(ib[u]), int(ic[h]), int(id_[h]))
+                s = (1,) + tuple(x for t in range(4) for x in _index_to_signs(idx[t], sizes[t]))
+                if _check(seg, s):
+                    sols.append(s)
+                    if not all_solutions:
+                        return _finish(seg, sols, all_solutions, "schroeppel-shamir", True, bud=bud)
+    return _finish(seg, sols, all_solutions, "schroeppel-shamir", True, bud=bud)
+
+
+# -- choosing the method -----------------------------------------------------------------
+# Seconds per unit of work, measured on this project's 2-core machine (Lemma 4 instances of
+# paper_repro/bench_minimal.py): the DP shifts n bitsets of `target` bits (about 0.15 ns a bit);
+# meet in the middle handles 2^(n/2) sums (0.1-0.4 us each, sorting included) after ~50 us of
+# set-up; Schroeppel-Shamir forms as many pairs, residue by residue (a few times slower).
+_DP_SECONDS_PER_BIT = 1.5e-10
+_MITM_SECONDS_PER_SUM = 2e-7
+_MITM_SETUP_SECONDS = 5e-5
+_SS_OVER_MITM = 4.0
+
+
+def _mitm_bytes(n: int) -> float:
+    m1 = n // 2
+    return 40 * (2 ** (m1 - 1) + 2 ** (n - m1))
+
+
+def choose_method(segments: Segments, all_solutions: bool = False, budget: Budget | None = None) -> tuple:
+    """The exact method ``"auto"`` runs, and why: ``(method, reason)``.
+
+    * ``"dp"`` (bitset dynamic programme) for integer segments when its
+      predicted time (``n`` shifts of a bitset as long as the sums' range)
+      is below meet in the middle's and its bitsets fit in the memory limit;
+    * ``"mitm"`` otherwise, while its two tables of ``2^(n/2)`` sums fit;
+    * ``"schroeppel-shamir"`` (``O(2^(n/4))`` memory) for integer segments
+      when they do not (or the DP for the sums is also too big), so a tight
+      ``memory_limit`` still gets an exhaustive answer.
+
+    Float segments always use meet in the middle (which refuses, as before,
+    when its tables pass the limit).
+    """
+    return _choose(segments, budget if isinstance(budget, Budget) else as_budget(budget))[:2]
+
+
+def _choose(segments: Segments, bud: Budget) -> tuple:
+    """``(method, reason, dp layout or None)``: :func:`choose_method`, keeping the layout for the DP."""
+    n = segments.n
+    limit = bud.memory_limit
+    mitm_fits = max(n // 2 - 1, n - n // 2) <= _MITM_MAX_HALF and _mitm_bytes(n) <= limit
+    lay = _dp_layout(segments)
+    if lay is None:
+        return "mitm", "float segments: meet in the middle", None
+    target = lay[3]
+    if target is None:
+        return "dp", "a coordinate of the (turned) total is odd: the DP answers no at once", lay
+    huge = target.bit_length() > 60  # bitsets of 2^60 bits: never (and beyond a float for 10^400)
+    dp_time = math.inf if huge else _DP_SECONDS_PER_BIT * n * (target + 1)
+    mitm_time = _MITM_SETUP_SECONDS + _MITM_SECONDS_PER_SUM * 2 ** (n / 2)
+    dp_fits = not huge and _dp_bytes(n, target) <= limit
+    ss_fits = not mitm_fits and _ss_keys(segments) is not None and _ss_bytes(n) <= limit
+    ss_time = _SS_OVER_MITM * mitm_time
+    if dp_fits and dp_time <= (mitm_time if mitm_fits else ss_time if ss_fits else math.inf):
+        why = f"small sums: {n} bitsets of {target + 1} bits (predicted {dp_time:.2g} s vs {mitm_time:.2g} s)"
+        return "dp", why, lay
+    if mitm_fits:
+        return "mitm", f"large sums: meet in the middle over 2^{n - n // 2} sums per half", None
+    if ss_fits:
+        return "schroeppel-shamir", (f"meet in the middle's tables ({format_bytes(_mitm_bytes(n))}) pass the memory "
+                                     f"limit ({format_bytes(limit)}): Schroeppel-Shamir in O(2^(n/4)) memory"), None
+    return "mitm", "no exact method fits the memory limit: meet in the middle refuses with the predicted size", None
 
 
 # -- mixed-integer program -----------------------------------------------------------------
@@ -470,7 +762,7 @@ def _finish(seg, sols, all_solutions, method, certified, rejected=0, bud: Budget
     return MinimalResult(exists, tuple(out), method, cert, rejected)
 
 
-def closing_signs(segments: Segments, method: str = "mitm", all_solutions: bool = False,
+def closing_signs(segments: Segments, method: str = "auto", all_solutions: bool = False,
                   time_limit: float | None = None, budget: Budget | None = None) -> MinimalResult:
     """Sign choices ``eps`` with ``sum eps_i v_i = 0``, checked.
 
@@ -478,7 +770,13 @@ def closing_signs(segments: Segments, method: str = "mitm", all_solutions: bool 
     ----------
     segments : Segments
         ``n`` vectors ``v_i``; integer vectors are solved exactly.
-    method : {"brute", "mitm", "milp"}
+    method : {"auto", "brute", "mitm", "milp", "dp", "schroeppel-shamir"}
+        ``"auto"`` (default) runs what :func:`choose_method` picks: the bitset
+        DP for integer segments with small sums, meet in the middle otherwise,
+        Schroeppel-Shamir when meet in the middle's tables would pass the
+        memory limit. ``"dp"`` and ``"schroeppel-shamir"`` need integer
+        segments. The result's ``method`` names the method that ran
+        (``info["requested"]`` and ``info["reason"]`` say why, for ``"auto"``).
     all_solutions : bool
         Every closing choice (``eps`` and ``-eps`` both) instead of one.
     time_limit : float, optional
@@ -494,19 +792,25 @@ def closing_signs(segments: Segments, method: str = "mitm", all_solutions: bool 
     -------
     MinimalResult
     """
-    if method not in METHODS:
-        raise InvalidInputError(f"unknown method {method!r}; choose one of {', '.join(METHODS)}")
+    if not isinstance(method, str) or method not in ALL_METHODS:
+        raise InvalidInputError(f"unknown method {method!r}; choose one of {', '.join(ALL_METHODS)}")
     bud = as_budget(budget, time_limit, "minimal time limit")
     try:
-        if method == "brute":
-            return _brute(segments, all_solutions, bud)
-        if method == "mitm":
-            return _mitm(segments, all_solutions, bud)
-        return _milp(segments, all_solutions, bud)
+        if method == "auto":
+            chosen, why, lay = _choose(segments, bud)
+            if chosen == "dp":
+                res = _dp(segments, all_solutions, bud, lay)
+            else:
+                res = _SOLVERS[chosen](segments, all_solutions, bud)
+            return replace(res, info={**res.info, "requested": "auto", "reason": why})
+        return _SOLVERS[method](segments, all_solutions, bud)
     except TimeLimitError as exc:
         if isinstance(exc, SolverTimeout):
             raise
         raise SolverTimeout(str(exc), exc.limit, exc.what) from None
+
+
+_SOLVERS = {"brute": _brute, "mitm": _mitm, "milp": _milp, "dp": _dp, "schroeppel-shamir": _ss}
 
 
 # -- polygons --------------------------------------------------------------------------------
@@ -539,7 +843,7 @@ class MinimalPolygons:
     result: MinimalResult
 
 
-def minimal_polygons(part, all_solutions: bool = False, method: str = "mitm",
+def minimal_polygons(part, all_solutions: bool = False, method: str = "auto",
                      time_limit: float | None = None, budget: Budget | None = None) -> MinimalPolygons:
     """Minimal polygons with the diameter function of ``part`` (or of ``d``).
 
@@ -550,7 +854,8 @@ def minimal_polygons(part, all_solutions: bool = False, method: str = "mitm",
     all_solutions : bool
         Every minimal polygon up to translation (a polygon and its point
         reflection both listed), else one.
-    method : {"brute", "mitm", "milp"}
+    method : {"auto", "brute", "mitm", "milp", "dp", "schroeppel-shamir"}
+        As in :func:`closing_signs`.
     time_limit : float, optional
         Seconds for the search and the checks of its polygons;
         :class:`SolverTimeout` (a :class:`~shapediam.errors.TimeLimitError`) when passed.
@@ -566,7 +871,7 @@ def minimal_polygons(part, all_solutions: bool = False, method: str = "mitm",
     from .checks import choice, flag
 
     all_solutions = flag("all_solutions", all_solutions)
-    method = choice("method", method, METHODS)
+    method = choice("method", method, ALL_METHODS)
     if isinstance(part, DiameterFunction):
         seg, d = problem_from_diameter(part), part
     else:
@@ -619,7 +924,7 @@ def _own_signs(seg: Segments, P: Polygon):
     return tuple(out)
 
 
-def minimal_from_segments(segments: Segments, method: str = "mitm", all_solutions: bool = False,
+def minimal_from_segments(segments: Segments, method: str = "auto", all_solutions: bool = False,
                           time_limit: float | None = None, budget: Budget | None = None):
     """Arrange segments into a convex polygon (CPFS; MPFS when none are parallel).
 

@@ -96,15 +96,34 @@ def figures_dir() -> Path:
 
 
 @contextmanager
+def _styled():
+    """``plt.rc_context(STYLE)`` that keeps matplotlib's interactive mode as the block left it.
+
+    The first pyplot figure of a Jupyter kernel activates the inline backend,
+    which turns interactive mode on; a plain rc_context would turn it off again
+    on exit, and every later figure would then never be shown.
+    """
+    interactive = matplotlib.is_interactive()
+    try:
+        with plt.rc_context(STYLE):
+            try:
+                yield
+            finally:
+                interactive = matplotlib.is_interactive()
+    finally:
+        matplotlib.interactive(interactive)
+
+
+@contextmanager
 def style():
     """Context manager applying the package style."""
-    with plt.rc_context(STYLE):
+    with _styled():
         yield
 
 
 def figure(*args, **kwargs):
     """``plt.subplots`` under the package style; returns ``(fig, axes)``."""
-    with plt.rc_context(STYLE):
+    with _styled():
         return plt.subplots(*args, **kwargs)
 
 
@@ -124,7 +143,7 @@ def save_figure(fig, name: str, fmt: str = "png") -> Path:
     """
     path = figures_dir() / f"{name}.{fmt}"
     buf = io.BytesIO()
-    with plt.rc_context(STYLE):
+    with _styled():
         fig.savefig(buf, format=fmt, dpi=DPI, metadata=_METADATA.get(fmt), bbox_inches="tight", pad_inches=0.05)
     if matplotlib.get_backend().lower() in _NON_INTERACTIVE:
         plt.close(fig)

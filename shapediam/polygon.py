@@ -80,13 +80,41 @@ def _turn_is_left(o: np.ndarray, a: np.ndarray, b: np.ndarray) -> bool:
     return bool(_turn_ok(np.remainder(d[1] - d[0], 2 * math.pi)))
 
 
+def _rot(a: np.ndarray, k: int) -> np.ndarray:
+    """``np.roll(a, -k, axis=0)`` for ``0 <= k < len(a)``: the same numbers, without roll's overhead."""
+    return np.concatenate((a[k:], a[:k])) if k else a.copy()
+
+
+def _edge_vectors(loc: np.ndarray) -> np.ndarray:
+    """``np.roll(loc, -1, axis=0) - loc`` (the same subtractions), ``(n, 2)`` C-contiguous."""
+    e = np.empty((len(loc), 2))
+    np.subtract(loc[1:], loc[:-1], out=e[:-1])
+    np.subtract(loc[0], loc[-1], out=e[-1])
+    return e
+
+
+def _turns_of_directions(d: np.ndarray) -> np.ndarray:
+    """``np.remainder(d - np.roll(d, 1), 2 pi)`` for directions ``d`` in ``[0, 2 pi]``.
+
+    The differences lie in ``[-2 pi, 2 pi]``, where remainder adds 2 pi to a
+    negative one (the same addition, so the same number); it differs only
+    at a difference of exactly 2 pi (0 there, 2 pi here), which both fail
+    :func:`_turn_ok`, the only use besides the sum of all-passing turns.
+    """
+    turn = np.empty_like(d)
+    np.subtract(d[1:], d[:-1], out=turn[1:])
+    turn[0] = d[0] - d[-1]
+    return np.where(turn < 0, turn + 2 * math.pi, turn)
+
+
 def _turn_angles(loc: np.ndarray) -> np.ndarray:
     """Turning angle in ``[0, 2 pi)`` at every vertex of a closed polygon, ``(n,)``."""
-    e = np.roll(loc, -1, axis=0) - loc
-    d = _directions(e)
-    turn = np.remainder(d - np.roll(d, 1), 2 * math.pi)
+    e = _edge_vectors(loc)
+    turn = _turns_of_directions(_directions(e))
     # A zero edge (a repeated point) has no direction: its vertices do not turn.
-    zero = ~np.any(e != 0, axis=1)
+    zero = (e[:, 0] == 0) & (e[:, 1] == 0)
+    if not zero.any():
+        return turn
     return np.where(zero | np.roll(zero, 1), 0.0, turn)
 
 
@@ -226,18 +254,74 @@ def _star_peel(loc: np.ndarray, tol: float, max_passes: int = 60):
     return None
 
 
-def _hull_indices(pts: np.ndarray) -> tuple[np.ndarray, bool]:
+def _column_bounds(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``a.min(axis=0), a.max(axis=0)`` of an ``(n, 2)`` array, per column (the same numbers, much faster)."""
+    x, y = a[:, 0], a[:, 1]
+    return np.array([x.min(), y.min()]), np.array([x.max(), y.max()])
+
+
+def _convex_fast_path(pts: np.ndarray, tol_pts: float, lowest_x: float, cache: dict | None):
+    """Indices when ``pts`` already is a strictly convex polygon, CCW or CW; else None.
+
+    The test of :func:`_strictly_convex_ccw_local` on the input points, whose
+    edge vectors are the polygon's (the collinearity rule sees the numbers
+    diameter.py groups), with no edge shorter than ``tol_pts`` in both
+    coordinates. The reversed order's edges are the negated edges, so one
+    short-edge test serves both orders; with no short edge there is no zero
+    edge either. When ``cache`` is given it receives the polygon's vertices,
+    edges and edge directions (the very numbers :class:`Polygon` would
+    compute from the vertices: the same subtractions and the same arctan2 on
+    arrays of the same layout, rotated) and None is returned as indices.
+    """
+    n = len(pts)
+    e = _edge_vectors(pts)
+    short = (np.abs(e[:, 0]) <= tol_pts) & (np.abs(e[:, 1]) <= tol_pts)
+    if short.any():
+        return None
+    m = min(n, 256)
+    for backwards in (False, True):
+        loc = pts[::-1] if backwards else pts
+        if backwards:
+            e = _edge_vectors(loc)
+        # Most point sets that are not convex polygons fail within the first
+        # few turns: test those first, on the same numbers (the first m edges'
+        # directions, an array of the same layout; the turns between them).
+        if n > 8 * m:  # below that the extra pass costs more than it saves
+            dm = _directions(e[:m])
+            tm = dm[1:] - dm[:-1]
+            if not np.all(_turn_ok(np.where(tm < 0, tm + 2 * math.pi, tm))):
+                continue
+        d = _directions(e)
+        turn = _turns_of_directions(d)
+        if not (np.all(_turn_ok(turn)) and round(float(turn.sum()) / (2 * math.pi)) == 1):
+            continue
+        x = loc[:, 0]
+        ties = np.flatnonzero(x == lowest_x)
+        first = int(ties[np.argmin(loc[ties, 1])])
+        if cache is not None:
+            cache["vertices"] = _rot(loc, first)
+            cache["edges"] = _rot(e, first)
+            cache["edge_directions"] = _rot(d, first)
+            return None, True
+        idx = np.arange(n - 1, -1, -1) if backwards else np.arange(n)
+        return _rot(idx, first), True
+    return None
+
+
+def _hull_indices(pts: np.ndarray, cache: dict | None = None) -> tuple[np.ndarray | None, bool]:
     """Indices into ``pts`` of the hull vertices (CCW, from the lowest-leftmost).
 
     Also returns whether ``pts`` already was a strictly convex polygon listed
     counter-clockwise or clockwise (then every point is a vertex, O(n)).
+    For that case see ``cache`` in :func:`_convex_fast_path`.
     """
     n = len(pts)
     if n < 3:
         raise DegenerateGeometryError(f"a part needs at least three non-collinear points, got {n} point(s)")
     with np.errstate(over="ignore", invalid="ignore"):
-        centre = pts.min(axis=0) / 2 + pts.max(axis=0) / 2  # halves first: no overflow near 1e308
-        span = np.ptp(pts, axis=0)
+        lo, hi = _column_bounds(pts)
+        centre = lo / 2 + hi / 2  # halves first: no overflow near 1e308
+        span = hi - lo  # np.ptp
     if not np.all(np.isfinite(span)):
         raise GeometryError("coordinates out of range: the points span more than the largest float")
     if not math.isfinite(math.hypot(float(span[0]), float(span[1]))):
@@ -251,37 +335,34 @@ def _hull_indices(pts: np.ndarray) -> tuple[np.ndarray, bool]:
     if scale < _SMALLEST_SPAN:
         raise GeometryError(f"coordinates out of range: the points span only {scale:.6g}, a subnormal float "
                             f"with fewer than 32 significant bits (spans from {_SMALLEST_SPAN:.3g} are accepted)")
+    tol_pts = length_tol(scale)
+    # Fast path: the input is already a strictly convex polygon, in either order.
+    fast = _convex_fast_path(pts, tol_pts, float(lo[0]), cache)
+    if fast is not None:
+        return fast
+
     # Centred and divided by a power of two near the largest absolute coordinate, so that every
     # product the hull forms (cross products of the filters below) is of
     # numbers of size <= 4: no overflow at 1e160, no underflow at 1e-300. The turn
     # tests are on angles, unchanged by the scaling.
     local = pts - centre
     local = local / _power_of_two_at_most(float(np.max(np.abs(local))))
-    tol = length_tol(float(np.max(np.ptp(local, axis=0))))
-    tol_pts = length_tol(scale)
-
-    # Fast path: the input is already a strictly convex polygon, in either
-    # order. Tested on the input points themselves, whose edge vectors are
-    # the polygon's: the collinearity rule sees the numbers diameter.py groups.
-    for idx in (np.arange(n), np.arange(n)[::-1]):
-        loc = pts[idx]
-        e = np.roll(loc, -1, axis=0) - loc
-        if _strictly_convex_ccw_local(loc) and not np.any(np.all(np.abs(e) <= tol_pts, axis=1)):
-            return _start_at_lowest_left(np.ascontiguousarray(idx), pts), True
+    llo, lhi = _column_bounds(local)
+    tol = length_tol(float(np.max(lhi - llo)))
 
     # Akl-Toussaint: points clearly inside the polygon of the extreme points
     # in eight directions cannot be hull vertices; drop them first.
     cand = np.arange(n)
     if n > 64:
-        ext = np.unique(np.array([f(g) for g in (local[:, 0], local[:, 1], local[:, 0] + local[:, 1],
-                                                 local[:, 0] - local[:, 1]) for f in (np.argmin, np.argmax)]))
+        lx, ly = np.ascontiguousarray(local[:, 0]), np.ascontiguousarray(local[:, 1])  # same numbers, faster passes
+        ext = np.unique(np.array([f(g) for g in (lx, ly, lx + ly, lx - ly) for f in (np.argmin, np.argmax)]))
         if len(ext) >= 3:
             q = local[ext]
             q = q[np.argsort(np.arctan2(q[:, 1] - q[:, 1].mean(), q[:, 0] - q[:, 0].mean()))]
             inside = np.ones(n, bool)
             for i in range(len(q)):
                 e = q[(i + 1) % len(q)] - q[i]
-                cr = e[0] * (local[:, 1] - q[i][1]) - e[1] * (local[:, 0] - q[i][0])
+                cr = e[0] * (ly - q[i][1]) - e[1] * (lx - q[i][0])
                 inside &= cr > ANGLE_TOL * float(np.hypot(*e)) * scale
             cand = np.flatnonzero(~inside)
     loc = local[cand]
@@ -410,9 +491,15 @@ class Polygon:
 
     def __init__(self, points):
         pts = as_points(points)
-        idx, was_convex = _hull_indices(pts)
+        cache: dict = {}
+        idx, was_convex = _hull_indices(pts, cache)
         object.__setattr__(self, "_hull_used", not was_convex)
-        object.__setattr__(self, "_vertices", _readonly(pts[idx]))
+        if idx is None:  # already convex: the fast path computed the vertices and their edges
+            object.__setattr__(self, "_vertices", _readonly(cache.pop("vertices")))
+            for name, value in cache.items():  # cached_property values, as they would be computed
+                self.__dict__[name] = _readonly(value)
+        else:
+            object.__setattr__(self, "_vertices", _readonly(pts[idx]))
 
     def __setattr__(self, name, value):
         # Immutable after construction. cached_property stores its value in

@@ -248,3 +248,12 @@ def test_option_parsers_refuse_in_one_message(parser, text):
     with pytest.raises(argparse.ArgumentTypeError) as info:
         getattr(_common, parser)(text)
     assert "\n" not in str(info.value) and str(info.value)
+
+
+def test_sequence_limit_applies_to_generators_too():
+    # review R2: a generator has no len(), so max_len was skipped and 10 items passed a limit of 3
+    with pytest.raises(InvalidInputError, match="10 items, above the limit of 3"):
+        checks.sequence("s", (i for i in range(10)), max_len=3)
+    assert checks.sequence("s", (i for i in range(3)), max_len=3) == [0, 1, 2]
+    with pytest.raises(InvalidTypeError):
+        checks.sequence("s", list)  # the class list has __iter__, yet list(list) is a TypeError

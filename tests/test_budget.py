@@ -346,3 +346,64 @@ def test_cli_time_limit_values_are_checked(hard_file, capsys):
     for bad in ("0", "-1", "nan", "soon"):
         code, out, err = run(["plan", str(hard_file), "--eps", "0.3", "--time-limit", bad], capsys)
         assert code == 2 and out == "" and len(err.strip().splitlines()) == 1
+
+
+# -- hostile Budget arguments (review R2) ------------------------------------------------------------------
+@pytest.mark.parametrize("kwargs", [
+    {"memory_limit": float("nan")}, {"memory_limit": -1}, {"memory_limit": 0.0}, {"memory_limit": [1]},
+    {"memory_limit": "lots"}, {"progress": 5}, {"progress": "stderr"}, {"delay": float("nan")},
+    {"interval": -1.0}, {"delay": "2"},
+])
+def test_bad_budget_arguments_are_shapediam_errors(kwargs):
+    # before: ValueError/TypeError from int(), or accepted (memory_limit=-1 refused every reservation,
+    # progress=5 failed with "'int' object is not callable" at the first report)
+    with pytest.raises(InvalidInputError):
+        Budget(1.0, **kwargs)
+
+
+@pytest.mark.parametrize("bad", [float("nan"), -1.0, 0, "x", True])
+def test_child_and_as_budget_check_their_time_limit(bad):
+    # before: Budget(5).child(nan) silently gave no deadline; as_budget(b, "x") raised ValueError
+    with pytest.raises(InvalidInputError):
+        Budget(5.0).child(bad)
+    with pytest.raises(InvalidInputError):
+        as_budget(Budget(5.0), time_limit=bad)
+
+
+def test_reserve_refuses_an_unknown_size_instead_of_granting_it():
+    b = Budget(memory_limit="1M")
+    with pytest.raises(InvalidInputError):
+        b.reserve(float("nan"), "a table")  # NaN > limit is False: it was granted
+    with pytest.raises(ResourceLimitError, match="inf"):
+        b.reserve(float("inf"), "a table")
+    b.reserve(10**6, "a table")  # an int under the limit is still granted
+    assert format_bytes(2 * 1024**2) == "2.0 MiB"
+    with pytest.raises(InvalidInputError):
+        format_bytes("x")
+
+
+def test_cli_verify_time_limit_covers_reading_the_plan(tmp_path, capsys, monkeypatch):
+    """--time-limit bounds the whole command: a plan that takes longer to read than the limit stops at once.
+
+    Before, the budget started after reading, so a 30 MB plan (13 s to parse and schema-check on a loaded
+    machine) ran 13 s past a 3 s limit.
+    """
+    import shapediam.cli.cmd_verify as cmd_verify
+    from shapediam.io import read_parts as real_read_parts
+
+    f = tmp_path / "p.json"
+    f.write_text(json.dumps({"parts": [{"name": "sq", "vertices": [[0, 0], [1, 0], [1, 1], [0, 1]]},
+                                       {"name": "tri", "vertices": [[0, 0], [2, 0], [1, 1.7]]}]}))
+    code, _, err = run(["plan", str(f), "--eps", "0.05", "-o", str(tmp_path / "plan.json")], capsys)
+    assert code == 0, err
+
+    def slow_read(path):
+        time.sleep(0.3)  # stands for a large file's parse
+        return real_read_parts(path)
+
+    monkeypatch.setattr(cmd_verify, "read_parts", slow_read)
+    code, out, err = run(["verify", str(f), str(tmp_path / "plan.json"), "--time-limit", "0.2", "-q"], capsys)
+    _one_line_limit_error(code, out, err)
+    assert "reading" in err
+    code, out, err = run(["verify", str(f), str(tmp_path / "plan.json"), "--time-limit", "60", "-q"], capsys)
+    assert code == 0 and json.loads(out)["correct"] is True

@@ -253,6 +253,34 @@ def test_closed_stdout_is_exit_2_and_one_line(files):
     assert "standard output: it is closed" in one_line(r.stderr)
 
 
+def test_closed_stderr_keeps_standard_output_pure_json(tmp_path):
+    # a batch with a failed part says so on stderr; with stderr closed (2>&-) that line must not land in stdout
+    parts = tmp_path / "pg.json"
+    parts.write_text(json.dumps(parts_to_json([("tri", Polygon(shapes.EQUILATERAL)),
+                                               ("pg", Polygon([[0, 0], [2, 0], [3, 1], [1, 1]]))])))
+    cmd = ["sh", "-c", 'exec "$@" 2>&-', "sh", sys.executable, "-m", "shapediam", "family", str(parts),
+           "--count", "1", "--quiet"]
+    r = subprocess.run(cmd, stdout=subprocess.PIPE, text=True, timeout=120)
+    assert r.returncode == 1
+    doc = json.loads(r.stdout)  # nothing but the JSON
+    assert [s["name"] for s in doc["sources"]] == ["tri", "pg"] and "error" in doc["sources"][1]
+
+
+def test_full_stderr_keeps_exit_1_of_a_batch(tmp_path, capsys, monkeypatch):
+    class Full(io.StringIO):
+        def write(self, text):
+            raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+
+    parts = tmp_path / "pg.json"
+    parts.write_text(json.dumps(parts_to_json([("tri", Polygon(shapes.EQUILATERAL)),
+                                               ("pg", Polygon([[0, 0], [2, 0], [3, 1], [1, 1]]))])))
+    monkeypatch.setattr("sys.stderr", Full())
+    from shapediam.cli import main
+
+    assert main(["family", str(parts), "--count", "1", "--quiet"]) == 1
+    assert [s["name"] for s in json.loads(capsys.readouterr().out)["sources"]] == ["tri", "pg"]
+
+
 def test_broken_pipe_is_exit_2_and_one_line(files):
     read_end, write_end = os.pipe()
     os.close(read_end)

@@ -81,3 +81,18 @@ def test_single_part_plan_is_not_a_warning(tmp_path, capsys):
     f.write_text(json.dumps({"parts": [{"name": "sq", "vertices": SQUARE}]}))
     code, out, err = run(["plan", str(f), "--eps", "0.5"], capsys)
     assert code == 0 and json.loads(out)["warnings"] == [] and "warning" not in err
+
+
+def test_no_part_apart_warning_does_not_claim_the_parts_are_equivalent(two_parts, tmp_path, capsys):
+    # review R2: the warning said "parts in sigma_equivalent differ at no eps", but the optimal planner lists
+    # the square and the 1.1 x 1 rectangle there at eps 0.05 (threshold 2 eps), they differ at eps 0.01, and
+    # verify rejects the plan; the warning now says that verify fails such a plan.
+    plan_file = tmp_path / "plan.json"
+    code, _, err = run(["plan", two_parts, "--eps", "0.05", "-o", str(plan_file)], capsys)
+    assert code == 0
+    (msg,) = json.loads(plan_file.read_text())["warnings"]
+    assert "differ at no eps" not in msg and "verify" in msg and "tells no part apart" in msg
+    code, out, _ = run(["verify", two_parts, str(plan_file), "--no-tolerances"], capsys)
+    assert code == 1 and json.loads(out)["correct"] is False  # what the warning announces
+    code, out, _ = run(["plan", two_parts, "--eps", "0.01"], capsys)
+    assert code == 0 and json.loads(out)["warnings"] == []  # and a smaller eps tells them apart

@@ -150,6 +150,31 @@ def test_the_message_names_the_file(tmp_path):
         read_parts(f)
 
 
+@pytest.mark.parametrize("text, key", [
+    ('{"parts": [{"name": "a", "vertices": [[0, 0], [1, 0], [0, 1]]}], "parts": []}', "parts"),
+    ('{"parts": [{"name": "a", "vertices": [[0, 0], [1, 0], [0, 1]], "name": "b"}]}', "name"),
+])
+def test_a_key_given_twice_is_refused_not_silently_overwritten(tmp_path, text, key):
+    f = tmp_path / "dup.json"
+    f.write_text(text)
+    with pytest.raises(FileFormatError, match=rf"^parts file '.*dup\.json': key '{key}' appears twice in one object$"):
+        read_parts(f)
+
+
+@pytest.mark.parametrize("args, needle", [
+    (["diameter", "-"], "parts file on standard input: part 0 ('tri'): unknown key 'verts'"),
+    (["validate", "-"], "function file on standard input: unknown key 'parts'"),
+    (["minimal", "--segments", "-"], "segments file on standard input: unknown key 'parts'"),
+])
+def test_messages_about_standard_input_say_standard_input(args, needle, capsys, monkeypatch):
+    import io
+
+    text = json.dumps({"parts": [{"name": "tri", "verts": shapes.EQUILATERAL}]})
+    monkeypatch.setattr("sys.stdin", io.TextIOWrapper(io.BytesIO(text.encode()), encoding="utf-8"))
+    code, out, err = run(args, capsys)
+    assert code == 2 and out == "" and needle in err and err.count("\n") == 1 and "'-'" not in err
+
+
 def test_a_deep_plan_is_a_format_error_not_a_recursion_error():
     node = {"leaf": ["a"]}
     for _ in range(400):

@@ -123,6 +123,17 @@ def test_a_name_longer_than_the_limit_is_one_clear_error(tmp_path):
     assert list(tmp_path.iterdir()) == []
 
 
+def test_a_path_longer_than_the_limit_is_an_output_error_not_a_traceback(tmp_path):
+    # every component fits the name limit, the whole path does not (ENAMETOOLONG from stat, not from the name check)
+    path_max = os.pathconf(tmp_path, "PC_PATH_MAX")
+    deep = tmp_path.joinpath(*["d"] * (path_max // 2 + 1), "x.json")
+    with pytest.raises(OutputError, match="File name too long"):
+        write_json_atomic(deep, {"a": 1})
+    with pytest.raises(OutputError, match="File name too long"):
+        write_json_atomic(deep, {"a": 1}, make_parents=True)
+    assert list(tmp_path.iterdir()) == []
+
+
 def test_full_device_is_an_output_error_and_keeps_the_old_file(tmp_path, monkeypatch):
     target = tmp_path / "out.json"
     target.write_text("old")
@@ -148,6 +159,73 @@ def test_interrupt_mid_write_removes_the_temporary(tmp_path, monkeypatch):
     monkeypatch.setattr(sio, "_write_all", interrupted)
     with pytest.raises(KeyboardInterrupt):
         write_json_atomic(target, {"a": list(range(1000))})
+    assert target.read_text() == "old"
+    assert leftovers(tmp_path) == []
+
+
+@pytest.mark.skipif(not os.path.isdir("/proc/self/fd"), reason="needs /proc/self/fd")
+@pytest.mark.parametrize("via", ["proc", "symlink-to-proc"])
+def test_a_link_to_an_open_descriptor_writes_into_it_never_replacing_its_file(tmp_path, via):
+    # -o /dev/stdout with stdout appended to a log (>> log.txt): the log must grow, not be replaced or truncated
+    log = tmp_path / "log.txt"
+    log.write_text("precious first line\n")
+    inode = log.stat().st_ino
+    fd = os.open(log, os.O_WRONLY | os.O_APPEND)
+    try:
+        path = tmp_path / "out" if via == "symlink-to-proc" else f"/proc/self/fd/{fd}"
+        if via == "symlink-to-proc":
+            path.symlink_to(f"/proc/self/fd/{fd}")
+        write_json_atomic(path, {"a": 1}, indent=None)
+        write_json_atomic(path, {"b": 2}, indent=None)
+    finally:
+        os.close(fd)
+    assert log.read_text() == 'precious first line\n{"a": 1}\n{"b": 2}\n'
+    assert log.stat().st_ino == inode and leftovers(tmp_path) == []
+
+
+@pytest.mark.skipif(not os.path.isdir("/proc/self/fd"), reason="needs /proc/self/fd")
+def test_a_link_to_a_read_only_descriptor_is_an_output_error(tmp_path):
+    src = tmp_path / "in.json"
+    src.write_text("input")
+    fd = os.open(src, os.O_RDONLY)
+    try:
+        with pytest.raises(OutputError, match="Bad file descriptor"):
+            write_json_atomic(f"/proc/self/fd/{fd}", {"a": 1})
+    finally:
+        os.close(fd)
+    assert src.read_text() == "input" and leftovers(tmp_path) == []
+
+
+class _Term(KeyboardInterrupt):
+    pass
+
+
+def _raise_term(signum, frame):
+    raise _Term()
+
+
+def test_a_signal_right_after_the_temporary_is_made_leaves_no_temporary(tmp_path, monkeypatch):
+    # the signal lands between mkstemp creating the temporary and the block that would remove it
+    import signal
+    import tempfile
+
+    target = tmp_path / "out.json"
+    target.write_text("old")
+    real_mkstemp = tempfile.mkstemp
+
+    def mkstemp_then_signal(*args, **kwargs):
+        made = real_mkstemp(*args, **kwargs)
+        os.kill(os.getpid(), signal.SIGTERM)
+        return made
+
+    monkeypatch.setattr(tempfile, "mkstemp", mkstemp_then_signal)
+    previous = signal.signal(signal.SIGTERM, _raise_term)
+    try:
+        with pytest.raises(_Term):
+            write_json_atomic(target, {"a": 1})
+        assert signal.getsignal(signal.SIGTERM) is _raise_term  # the handler was put back before the signal ran
+    finally:
+        signal.signal(signal.SIGTERM, previous)
     assert target.read_text() == "old"
     assert leftovers(tmp_path) == []
 

@@ -280,3 +280,88 @@ def test_edges_outside_the_orientation_classes_of_d_are_a_clear_error(monkeypatc
     monkeypatch.setattr(mm, "diameter_function", lambda P: square_d)
     with pytest.raises(GeometryError, match="ANGLE_TOL"):
         mm.problem_from_polygon(Polygon([[0, 0], [4, 0], [1, 3]]))
+
+
+# -- automatic method choice: bitset DP, meet in the middle, Schroeppel-Shamir ---------------------------
+def test_dp_and_schroeppel_shamir_agree_with_brute_force_yes_and_no():
+    from shapediam.minimal import ALL_METHODS
+
+    rng = np.random.default_rng(21)
+    yes = no = 0
+    for _ in range(250):
+        n = int(rng.integers(1, 12))
+        seg = Segments(_random_vectors(rng, n, -2, 2))
+        ref = closing_signs(seg, "brute", all_solutions=True)
+        for m in ("dp", "schroeppel-shamir", "auto"):
+            assert m in ALL_METHODS
+            r = closing_signs(seg, m, all_solutions=True)
+            assert set(r.solutions) == set(ref.solutions), (m, seg.vectors)
+            one = closing_signs(seg, m)
+            assert one.exists == ref.exists and one.certified
+            if one.exists:  # one checked certificate, segment 0 along +v_0 as the other methods report
+                assert one.solutions[0] in ref.solutions and one.solutions[0][0] == 1 and closes(seg, one.solutions[0])
+        yes += ref.exists
+        no += not ref.exists
+    assert yes > 30 and no > 30
+
+
+def test_the_chooser_picks_the_dp_for_small_sums_and_mitm_for_numbers_near_2_pow_n():
+    from paper_repro.bench_minimal import bitset_dp, small_instance
+    from shapediam.minimal import choose_method
+    from shapediam.reductions import equalset_to_mpfs, hard_equalset_instance
+
+    for n in (20, 30, 44):
+        a = small_instance(n, seed=3000 + n)
+        seg = equalset_to_mpfs(a)
+        assert choose_method(seg)[0] == "dp"
+        r = closing_signs(seg)  # "auto" is the default
+        assert r.method == "dp" and r.info["requested"] == "auto" and r.certified
+        assert r.exists == bitset_dp(a)
+        if r.exists:
+            assert closes(seg, r.solutions[0])
+    a, _ = hard_equalset_instance(20, True, seed=1020)
+    seg = equalset_to_mpfs(a)
+    assert choose_method(seg)[0] == "mitm"
+    r = closing_signs(seg)
+    assert r.method == "mitm" and r.exists and closes(seg, r.solutions[0])
+    # floats always go to meet in the middle; the integer-only methods refuse them clearly
+    fl = Segments([(1.5, 0.0), (-0.75, 1.0), (-0.75, -1.0)])
+    assert choose_method(fl)[0] == "mitm" and closing_signs(fl).method == "mitm"
+    for m in ("dp", "schroeppel-shamir"):
+        with pytest.raises(InvalidInputError):
+            closing_signs(fl, m)
+
+
+def test_schroeppel_shamir_when_meet_in_the_middle_tables_pass_a_tiny_memory_limit():
+    from shapediam.budget import Budget
+    from shapediam.errors import ResourceLimitError
+    from shapediam.minimal import _mitm_bytes, _ss_bytes
+    from shapediam.reductions import equalset_to_mpfs, hard_equalset_instance
+
+    n = 26
+    limit = int((_mitm_bytes(n) + _ss_bytes(n)) / 2)
+    assert _ss_bytes(n) < limit < _mitm_bytes(n)
+    for yes in (True, False):
+        # an even total, so that the DP's parity shortcut cannot answer the "no" at once
+        a = next(a for a, _ in (hard_equalset_instance(n, yes, seed=s) for s in range(100)) if sum(a) % 2 == 0)
+        seg = equalset_to_mpfs(a)
+        ref = closing_signs(seg, "mitm")
+        with pytest.raises(ResourceLimitError):
+            closing_signs(seg, "mitm", budget=Budget(memory_limit=limit))
+        r = closing_signs(seg, budget=Budget(memory_limit=limit))
+        assert r.method == "schroeppel-shamir" and "memory limit" in r.info["reason"]
+        assert r.exists == ref.exists and r.certified
+        if r.exists:
+            assert closes(seg, r.solutions[0])
+    assert ref.exists is False  # the "no" case really was searched exhaustively
+    with pytest.raises(ResourceLimitError):  # below even Schroeppel-Shamir's need: refused, not attempted
+        closing_signs(seg, budget=Budget(memory_limit=int(_ss_bytes(n) / 2)))
+
+
+def test_schroeppel_shamir_honours_the_time_limit():
+    from shapediam.minimal import SolverTimeout
+
+    rng = np.random.default_rng(0)
+    seg = Segments([(1, int(x)) for x in rng.integers(2**30, 2**31, 48)])
+    with pytest.raises(SolverTimeout):
+        closing_signs(seg, "schroeppel-shamir", time_limit=0.05)

@@ -38,6 +38,35 @@ def test_citation_names_the_package_and_both_papers():
     assert _cff("type").count("article") == 2
 
 
+def _reference(title):
+    """The ``key: value`` fields and the authors' family names of the CITATION.cff reference titled ``title``."""
+    block = next(b for b in CITATION.split("\n  - type: ")[1:] if title in b.split("\n")[1])
+    fields = {k: v.strip().strip('"') for k, v in re.findall(r"^\s+(?:- )?([\w-]+): (.+)$", block, flags=re.M)}
+    return fields, re.findall(r"family-names: (\S+)", block)
+
+
+@pytest.mark.parametrize("title, authors, where", [
+    ("Shape from Diameter", ["Rao", "Goldberg"], ("13", "1", "16", "37", "1994")),
+    ("Optimal Probing Strategies", ["Canny", "Paulos"], ("20", "8", "694", "704", "2001")),
+])
+def test_citation_gives_the_published_articles(title, authors, where):
+    ref, family_names = _reference(title)
+    assert ref["journal"] == "The International Journal of Robotics Research"
+    assert tuple(ref[k] for k in ("volume", "issue", "start", "end", "year")) == where
+    assert family_names == authors
+
+
+def test_readme_make_targets_are_the_makefiles():
+    readme, makefile = (ROOT / "README.md").read_text(), (ROOT / "Makefile").read_text()
+    named = set(re.findall(r"`make (?:PYTHON=\S+ )?([a-z-]+)`", readme)) | set(re.findall(r"^make ([a-z-]+)", readme, re.M))
+    assert {"figures", "test", "test-fast", "clean-venv"} <= named
+    rules = set(re.findall(r"^([a-z-]+):", makefile, re.M))
+    assert named <= rules, named - rules
+    # the fast target's marker expression is the one the README gives
+    fast = re.search(r"^test-fast:.*\n\t.* -m '([^']+)'", makefile, re.M).group(1)
+    assert f"-m '{fast}'" in readme
+
+
 def test_licence_and_type_marker_ship():
     assert (ROOT / "LICENSE").read_text().startswith("BSD 3-Clause License")
     assert "the shapediam developers" in (ROOT / "LICENSE").read_text()

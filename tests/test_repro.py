@@ -128,11 +128,20 @@ def test_jupytext_execute_runs_a_notebook_outside_the_checkout(tmp_path):
     nb = tmp_path / "nbs" / "probe_nb.py"
     nb.parent.mkdir()
     nb.write_text("# %%\nfrom paper_repro.exp_sec4 import EPS\n" + HEADER.removeprefix("# %%\n")
-                  + "fig, ax = figure()\nax.plot([0, 1], [0, EPS])\nsave_figure(fig, 'probe_nb')\n")
+                  + "fig, ax = figure()\nax.plot([0, 1], [0, EPS])\nsave_figure(fig, 'probe_nb')\n"
+                  # a second figure in a later cell: shown too (the first one must not switch interactive mode off)
+                  + "# %%\nfig, ax = figure()\nax.plot([0, 1], [EPS, 0])\nsave_figure(fig, 'probe_nb_2')\n")
     env = dict(os.environ, SHAPEDIAM_FIGURES_DIR=str(tmp_path / "figs"), SHAPEDIAM_FAST="1")
     env.pop("PYTHONPATH", None)
+    env.pop("MPLBACKEND", None)  # Jupyter's own default, the inline backend
     proc = subprocess.run([str(jupytext_cli), "--to", "ipynb", "--execute", nb.name], cwd=nb.parent, env=env,
                           capture_output=True, text=True, timeout=600)
     assert proc.returncode == 0, proc.stderr[-2000:]
     assert (nb.parent / "probe_nb.ipynb").is_file()
     assert (tmp_path / "figs" / "probe_nb.png").stat().st_size > 0
+    assert not (nb.parent / "figures").exists()  # no stray figures/ beside the notebook
+    # every plot is shown inline: the executed notebook holds each as an image output of its cell
+    executed = json.loads((nb.parent / "probe_nb.ipynb").read_text())
+    shown = [sum("image/png" in o.get("data", {}) for o in c.get("outputs", []))
+             for c in executed["cells"] if c["cell_type"] == "code"]
+    assert shown == [1, 1], shown

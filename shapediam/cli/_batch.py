@@ -35,6 +35,13 @@ def failed_exit(command: str, records: list[dict], noun: str = "part") -> int:
         return 0
     i, first = bad[0]
     label = f"{noun} {first['name']!r}" if first.get("name") is not None else f"{noun} {i}"
-    print(f"shapediam {command}: {len(bad)} of {len(records)} {noun}s failed (see their \"error\" field); "
-          f"{label}: {first['error']}", file=sys.stderr, flush=True)
+    line = (f"shapediam {command}: {len(bad)} of {len(records)} {noun}s failed (see their \"error\" field); "
+            f"{label}: {first['error']}")
+    # Never print(file=sys.stderr) bare: with stderr closed (2>&-) sys.stderr is None and print() would put
+    # the line into the JSON on standard output; a full stderr must not turn exit 1 into a traceback.
+    if sys.stderr is not None:
+        try:
+            print(line, file=sys.stderr, flush=True)
+        except (OSError, ValueError):
+            pass
     return 1

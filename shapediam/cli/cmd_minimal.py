@@ -7,7 +7,7 @@ part (``error`` instead of results for a part whose search failed; exit 1).
 from __future__ import annotations
 
 from ..errors import InvalidInputError, ShapediamError
-from ..io import read_json, read_parts
+from ..io import _describe, read_json, read_parts
 from ..minimal import METHODS, minimal_from_segments, minimal_polygons
 from ..segments import parse_segments
 from ._batch import failed_exit, is_part_failure, part_error
@@ -34,7 +34,7 @@ def run(args) -> int:
     if (args.parts is None) == (args.segments is None):
         raise InvalidInputError("give either PARTS or --segments SEGS (exactly one)")
     if args.segments is not None:
-        seg = parse_segments(read_json(args.segments, "segments file"), f"segments file {args.segments!r}")
+        seg = parse_segments(read_json(args.segments, "segments file"), _describe(args.segments, "segments file"))
         res, arrs = minimal_from_segments(seg, method=args.method, all_solutions=args.all,
                                           budget=budget_from_args(args).child(args.timeout, "--timeout"))
         # "method" is what decided (the requested search, or "part-itself" when the part needed none)

@@ -62,7 +62,9 @@ def _leaves(node: dict):
 
 
 def run(args) -> int:
+    budget = budget_from_args(args)  # --time-limit covers the whole command, reading included
     parts = read_parts(args.parts)
+    budget.check("reading the parts")
     options = {}
     for key, (flag, planners) in _OPTIONS.items():
         val = getattr(args, key, None)
@@ -76,14 +78,18 @@ def run(args) -> int:
         raise InvalidInputError(f"{flag} applies to --planner optimal only, not {args.planner!r}")
     search = OPTIMAL_SEARCH_LIMIT if args.search_time_limit is None else args.search_time_limit
     plan = plan_parts(parts, args.eps, args.planner, search_time_limit=search, fallback=args.fallback,
-                      budget=budget_from_args(args), **options)
+                      budget=budget, **options)
     out = plan.to_json()
     out.setdefault("sigma_equivalent", [])
     # A non-convex part is replaced by its hull, and the output says so.
     out["hull_used"] = [p.name for p in parts if p.hull_used]
     out.setdefault("warnings", [])
     if len(parts) > 1 and all(len(set(leaf)) == len(parts) for leaf in _leaves(out["root"])):
-        warn(out, f"the plan tells no part apart: every leaf names all {len(parts)} parts; parts in "
-                  f"sigma_equivalent differ at no eps, the others may at an --eps below {args.eps:g}", "plan")
+        # Not "they differ at no eps": planners list eps-confusable pairs in sigma_equivalent too (at
+        # threshold 2 eps), and 'shapediam verify' rejects a leaf of parts that are not truly sigma-equivalent.
+        warn(out, f"the plan tells no part apart: every leaf names all {len(parts)} parts; at --eps {args.eps:g} "
+                  "no grasp sequence separates them (sigma_equivalent lists the pairs and the threshold each was "
+                  "compared at); 'shapediam verify' fails such a plan unless the parts are truly sigma-equivalent, "
+                  "and a smaller --eps may tell them apart", "plan")
     emit(out, args)
     return 0

@@ -127,14 +127,15 @@ def probe_record(part, sigma: float, eps: float, count=None, quality=None, slack
 
 
 def run(args) -> int:
+    budget = budget_from_args(args)  # --time-limit covers the whole command, reading included
     parts = read_parts(args.parts)
+    budget.check("reading the parts")
     if args.name is not None:
         match = [p for p in parts if p.name == args.name]
         if not match:
             names = ", ".join(repr(p.name) for p in parts)
             raise InvalidInputError(f"no part named {args.name!r} in {args.parts} (parts: {names})")
         parts = match
-    budget = budget_from_args(args)
     recs = [probe_record(p, args.sigma, args.eps, args.count, args.quality, args.slack, args.seed, budget=budget)
             for p in parts]
     # Warnings only once every record is built: a later part's error stays the one line on stderr.

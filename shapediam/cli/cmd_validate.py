@@ -14,7 +14,7 @@ one record or ``{"pieces": ...}`` gives one answer (``docs/formats.md``).
 from __future__ import annotations
 
 from ..errors import ShapediamError
-from ..io import read_json
+from ..io import _describe, read_json
 from ..validity import function_records, parse_function, validate_diameter_function
 from ._batch import failed_exit
 from ._common import add_output_option, emit
@@ -30,7 +30,7 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    source = f"function file {str(args.function)!r}"
+    source = _describe(args.function, "function file")
     records, many = function_records(read_json(args.function, "function file"), source)
     if not many:
         emit(_result(records[0], source), args)

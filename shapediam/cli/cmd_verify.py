@@ -28,8 +28,11 @@ def register(sub) -> None:
 def run(args) -> int:
     from ..verify import verify_plan  # networkx: imported only when a plan is verified
 
+    # The limit covers reading too: a 30 MB plan takes seconds to check against its schema and parse.
+    budget = budget_from_args(args)
     parts = read_parts(args.parts)
     plan = read_plan(args.plan)
-    rep = verify_plan(parts, plan, eps=args.eps, tolerances=args.tolerances, budget=budget_from_args(args))
+    budget.check("reading the parts and the plan")
+    rep = verify_plan(parts, plan, eps=args.eps, tolerances=args.tolerances, budget=budget)
     emit(rep.to_json(), args)
     return 0 if rep.correct and rep.orientations_correct is not False else 1

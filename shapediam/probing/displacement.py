@@ -147,6 +147,11 @@ class ProbeSet:
         return _readonly(np.column_stack([self.normals, self.torques / self.radius]))
 
     @cached_property
+    def _farthest_memo(self) -> dict:
+        # (bound, method) -> Farthest of these rows (see probes_farthest).
+        return {}
+
+    @cached_property
     def linear_map(self) -> np.ndarray:
         """The matrix of eq. 1 on unweighted ``(o_x, o_y, o_theta)``, ``(k, 3)`` float."""
         return _readonly(np.column_stack([self.normals, self.torques]))
@@ -251,7 +256,10 @@ def farthest_point(rows, bound: float, method: str = "dual") -> Farthest:
     intersection) and takes the largest norm (Section 5); ``method="brute"``
     solves every triple of constraints (exact combinatorics, O(k^3)).
     Unbounded polytopes (rank < 3) are detected before qhull is called and
-    returned with their free direction.
+    returned with their free direction. From :data:`DUAL_SUBSET_MIN_ROWS`
+    rows on, the dual method's hull is that of a subset of the rows grown
+    until its nearest facet is one of the full hull (the same ``Gamma``; ties
+    between vertices of equal norm, e.g. ``u`` and ``-u``, may pick the other).
 
     Parameters
     ----------
@@ -263,10 +271,15 @@ def farthest_point(rows, bound: float, method: str = "dual") -> Farthest:
     rank, null = _rank_and_null(rows)
     if rank < 3:
         return Farthest(math.inf, None, null, rank)
+    return _farthest_bounded(rows, bound, method)
+
+
+def _farthest_bounded(rows: np.ndarray, bound: float, method: str) -> Farthest:
+    """:func:`farthest_point` once the rows are known to have rank 3."""
     if bound != 1.0:
         # S scales linearly with the bound: solve for bound 1 (qhull's and the dual's numbers of
         # size ~1 whatever eps is) and scale the farthest point back.
-        f = farthest_point(rows, 1.0, method)
+        f = _farthest_bounded(rows, 1.0, method)
         gamma = f.gamma * bound
         if not math.isfinite(gamma):
             raise InvalidInputError(f"Gamma(S) = {f.gamma:.6g} * {bound:.6g} is larger than the largest float")
@@ -277,6 +290,10 @@ def farthest_point(rows, bound: float, method: str = "dual") -> Farthest:
 
     try:
         if method == "dual":
+            if len(rows) >= DUAL_SUBSET_MIN_ROWS:
+                f = _farthest_dual_subset(rows)
+                if f is not None:
+                    return f
             pts = np.vstack([rows, -rows]) / bound
             hull = ConvexHull(pts)
             off = -hull.equations[:, 3]
@@ -296,6 +313,90 @@ def farthest_point(rows, bound: float, method: str = "dual") -> Farthest:
             return farthest_point_bruteforce(rows, bound)
         raise SolverError(f"qhull failed on the displacement polytope: {str(exc).splitlines()[0]}") from None
     raise InvalidInputError(f"unknown method {method!r} (dual, vertex, brute)")
+
+
+# From this many rows on, farthest_point's dual method takes the hull of a subset of the rows grown
+# by constraint generation (_farthest_dual_subset) instead of the hull of all of them: the same
+# Gamma(S), without qhull's cost on 10^5 - 10^6 points that are nearly all hull vertices.
+DUAL_SUBSET_MIN_ROWS = 1024
+_SUBSET_DIRECTIONS = 64  # initial rows: the deepest along this many directions
+_SUBSET_CANDIDATES = 32  # vertices of S_T checked against every row per round
+_SUBSET_ROUNDS = 200  # then the hull of every row
+_ROW_BLOCK = 1 << 15  # rows per block of the (rows, candidates) products
+
+
+def _half_sphere(m: int) -> np.ndarray:
+    """``m`` unit vectors on the upper half sphere (Fibonacci lattice), ``(m, 3)`` float."""
+    i = np.arange(m) + 0.5
+    z = i / m
+    phi = i * math.pi * (3 - math.sqrt(5))
+    s = np.sqrt(1 - z * z)
+    return np.column_stack([s * np.cos(phi), s * np.sin(phi), z])
+
+
+def _deepest_rows(rows: np.ndarray, u: np.ndarray, skip: np.ndarray | None = None):
+    """For each ``u_j``: ``max |rows_k . u_j|`` over the rows not in ``skip``, and the row attaining it."""
+    m = len(u)
+    best = np.full(m, -np.inf)
+    arg = np.zeros(m, int)
+    cols = np.arange(m)
+    for s in range(0, len(rows), _ROW_BLOCK):
+        p = np.abs(u @ rows[s:s + _ROW_BLOCK].T)  # (m, block): each u's products contiguous
+        if skip is not None:
+            p[:, skip[s:s + _ROW_BLOCK]] = -1.0
+        a = np.argmax(p, axis=1)
+        v = p[cols, a]
+        better = v > best
+        best[better] = v[better]
+        arg[better] = a[better] + s
+    return best, arg
+
+
+def _farthest_dual_subset(rows: np.ndarray) -> Farthest | None:
+    """``Gamma`` of ``{u : |rows u| <= 1}`` (rank 3) by constraint generation; ``None``: use every row.
+
+    ``S_T = {u : |a_k . u| <= 1, k in T}`` contains ``S`` for any subset ``T``
+    of the rows, so ``Gamma(S_T) >= Gamma(S)``; when the farthest vertex ``u``
+    of ``S_T`` (the dual facet of ``conv(+-a_T)`` nearest the origin) satisfies
+    every other row too, ``u`` is in ``S`` and ``Gamma(S) = |u|`` exactly.
+    Otherwise each of the farthest vertices of ``S_T`` that a row outside
+    ``T`` cuts adds its deepest such row to ``T`` (at least one new row per
+    round, so the rounds end). ``T`` starts with the deepest rows along
+    fixed directions. A row is added as soon as ``|a_k . u| > 1`` in floating
+    point: rounding can only add rows, which never changes ``S``.
+    """
+    from scipy.spatial import ConvexHull, QhullError
+
+    taken = np.zeros(len(rows), bool)
+    dirs = _half_sphere(_SUBSET_DIRECTIONS)
+    taken[_deepest_rows(rows, dirs)[1]] = True
+    lower = 0.0  # a norm attained in S (a lower bound on Gamma)
+    for _ in range(_SUBSET_ROUNDS):
+        sub = rows[taken]
+        try:
+            hull = ConvexHull(np.vstack([sub, -sub]))
+            eq = hull.equations
+            off = -eq[:, 3]
+            order = np.argsort(off, kind="stable")
+            flat = off[order[0]] <= 0
+        except QhullError:
+            flat = True
+        if flat:
+            # S_T unbounded (a few rows dominate every direction): add the next deepest rows.
+            if taken.all():
+                return None
+            taken[_deepest_rows(rows, dirs, taken)[1]] = True
+            continue
+        far = order[:_SUBSET_CANDIDATES]
+        far = far[(far == order[0]) | (1.0 / off[far] > lower)]
+        u = eq[far, :3] / off[far, None]
+        depth, arg = _deepest_rows(rows, u, taken)
+        if depth[0] <= 1.0:
+            rho = float(off[order[0]])
+            return Farthest(1.0 / rho, _readonly(eq[order[0], :3] / rho), None, 3)
+        lower = max(lower, float(np.max(np.linalg.norm(u, axis=1) / np.maximum(depth, 1.0))))
+        taken[arg[depth > 1.0]] = True
+    return None
 
 
 def farthest_point_bruteforce(rows, bound: float) -> Farthest:
@@ -401,13 +502,28 @@ class DisplacementPolytope:
                 f"undetected (rank {self.farthest.rank} < 3): the polytope S is unbounded")
 
 
+def probes_farthest(probes: ProbeSet, bound: float, method: str = "dual") -> Farthest:
+    """``farthest_point(probes.rows, bound, method)``, computed once per probe set and bound.
+
+    A :class:`ProbeSet` is immutable (read-only copies of its arrays), so the
+    answer is kept on it: building ``S`` and then a
+    :class:`~.selection.CoverProblem` of the same probes solves the hull once.
+    """
+    key = (float(bound), method)
+    memo = probes._farthest_memo
+    f = memo.get(key)
+    if f is None:
+        f = memo[key] = farthest_point(probes.rows, bound, method=method)
+    return f
+
+
 def displacement_polytope(probes: ProbeSet, eps: float, method: str = "dual") -> DisplacementPolytope:
     """Build ``S`` (eqs. 12-13 of [1]_) and its farthest point ``Gamma(S)``."""
     from ..checks import instance
 
     instance("probes", probes, ProbeSet)
     e = require_eps(eps)
-    return DisplacementPolytope(probes, e, farthest_point(probes.rows, 2 * e, method=method))
+    return DisplacementPolytope(probes, e, probes_farthest(probes, 2 * e, method=method))
 
 
 def quality_ratio(probes: ProbeSet, eps: float = 1.0) -> float:
@@ -447,7 +563,7 @@ def translational_polygon(probes: ProbeSet, eps: float) -> TranslationalPolygon:
     return TranslationalPolygon(_readonly(v), float(np.max(np.linalg.norm(v, axis=1))), float(hull.volume))
 
 
-__all__ += ["TranslationalPolygon", "translational_polygon"]
+__all__ += ["TranslationalPolygon", "translational_polygon", "probes_farthest"]
 
 
 def edge_displacement_region(positions, eps: float, weight: float) -> np.ndarray | None:

@@ -157,19 +157,19 @@ def initial_probes(polygon: Polygon, sigma: float, approach=0.0, norm="2", strip
     L = polygon.edge_lengths
     need = w / np.cos(beta)
     tol = length_tol(polygon.size)
-    ei, fr, shorts = [], [], []
-    for i in range(n_e):
-        if L[i] < 2 * need[i] - tol:
-            shorts.append(ShortEdge(i, float(L[i]), float(2 * need[i])))
-            continue
-        a = min(need[i] / L[i], 0.5)
-        if 1 - 2 * a <= REL_TOL:
-            ei.append(i)
-            fr.append(0.5)
-        else:
-            ei += [i, i]
-            fr += [a, 1 - a]
-    probes = probes_on_edges(polygon, np.array(ei, int), np.array(fr), beta[np.array(ei, int)] if ei else 0.0)
+    short = L < 2 * need - tol
+    shorts = [ShortEdge(int(i), float(L[i]), float(2 * need[i])) for i in np.flatnonzero(short)]
+    kept = np.flatnonzero(~short)
+    a = np.minimum(need[kept] / L[kept], 0.5)
+    # One probe at the middle where the two positions coincide, else one at a and one at 1 - a.
+    single = 1 - 2 * a <= REL_TOL
+    count = np.where(single, 1, 2)
+    ei = np.repeat(kept, count)
+    first = np.cumsum(count) - count
+    fr = np.empty(len(ei))
+    fr[first] = np.where(single, 0.5, a)
+    fr[first[~single] + 1] = 1 - a[~single]
+    probes = probes_on_edges(polygon, ei, fr, beta[ei] if len(ei) else 0.0)
     return Placement(polygon, probes, float(sigma), w, tuple(shorts))
 
 

@@ -52,6 +52,7 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 
 import numpy as np
 
@@ -61,7 +62,7 @@ from ..budget import as_budget
 from ..errors import InvalidInputError, SolverError
 from ..tolerance import REL_TOL
 from ._common import SOLVER_TOL, quiet_stdout, readonly, symmetric_halfspaces
-from .displacement import ProbeSet, farthest_point, require_eps
+from .displacement import ProbeSet, farthest_point, probes_farthest, require_eps
 
 __all__ = [
     "CoverProblem",
@@ -130,11 +131,12 @@ class CoverProblem:
         self.group_of = inv
         self.n_groups = len(labels)
         self.singletons = self.n_groups == len(probes)
+        # Single probes in label order (the default groups): group g is probe g.
+        self._identity = self.singletons and bool(np.array_equal(inv, np.arange(len(inv))))
         order = np.argsort(inv, kind="stable")
         self._order = order
         self._starts = np.flatnonzero(np.r_[True, np.diff(inv[order]) != 0])
-        self.members = np.split(order, self._starts[1:])
-        self.full = farthest_point(self.rows, self.bound)
+        self.full = probes_farthest(probes, self.bound)
         if not (target > 0):
             raise InvalidInputError(f"target quality must be positive, got {target!r}")
         if not self.full.bounded:
@@ -145,6 +147,11 @@ class CoverProblem:
         self.target = float(target)
         self.rho = self.bound / self.target
         self.verifications = 0
+
+    @cached_property
+    def members(self) -> list[np.ndarray]:
+        """Probe indices of each group (built on first use: single probes never need it)."""
+        return np.split(self._order, self._starts[1:])
 
     def probe_index(self, groups) -> np.ndarray:
         g = np.asarray(groups, int).reshape(-1)
@@ -181,7 +188,8 @@ class CoverProblem:
 
     def scores(self, w) -> np.ndarray:
         """Per group, ``max_k |a_k . w|`` over its probes, ``(G,)`` float."""
-        return self.group_max(np.abs(self.rows @ np.asarray(w, float)))
+        s = np.abs(self.rows @ np.asarray(w, float))
+        return s if self._identity else self.group_max(s)
 
     def group_max(self, s) -> np.ndarray:
         """Per-group maximum of a per-probe score ``(k,)``."""
@@ -193,7 +201,43 @@ class CoverProblem:
 
     def in_range(self, w) -> np.ndarray:
         """Groups hitting the range of direction ``w`` (boolean ``(G,)``)."""
-        return self.scores(w) >= self.rho * (1 - REL_TOL)
+        w = np.asarray(w, float)
+        thr = self.rho * (1 - REL_TOL)
+        hit = self._probe_hits(w, thr) if len(self.rows) >= FAST_RANGE_MIN_PROBES else None
+        if hit is None:
+            return self.scores(w) >= thr
+        if self._identity:
+            return hit
+        if self.singletons:
+            out = np.empty(self.n_groups, bool)
+            out[self.group_of] = hit
+            return out
+        return np.logical_or.reduceat(hit[self._order], self._starts)
+
+    @cached_property
+    def _columns(self) -> tuple[np.ndarray, float]:
+        return np.ascontiguousarray(self.rows.T), float(np.abs(self.rows).sum(axis=1).max())
+
+    def _probe_hits(self, w: np.ndarray, thr: float) -> np.ndarray | None:
+        """``|a_k . w| >= thr`` per probe, exactly as :meth:`scores` decides it; ``None`` when unsure.
+
+        ``rows @ w`` (BLAS) is slow on a (k, 3) matrix; three column products
+        are fast but round differently. Both are within ``2 gamma_3 sum |a_i
+        w_i|`` (``gamma_3 = 3.3e-16``) of the exact value, so every probe whose
+        fast score is farther than :data:`_DOT_ERROR` times the bound on
+        ``sum |a_i w_i|`` from ``thr`` is decided by it; if any probe is
+        nearer, the caller recomputes the BLAS product.
+        """
+        c, l1 = self._columns
+        s = c[0] * w[0]
+        s += c[1] * w[1]
+        s += c[2] * w[2]
+        np.abs(s, out=s)
+        d = _DOT_ERROR * l1 * float(np.max(np.abs(w)))
+        hi = s > thr + d
+        if np.count_nonzero(s >= thr - d) != np.count_nonzero(hi):
+            return None
+        return hi
 
     def cover_matrix(self, directions):
         """Sparse incidence ``(m, G)`` of ranges (rows) and groups."""
@@ -287,6 +331,66 @@ def _ro_int(a) -> np.ndarray:
     return a
 
 
+# CoverProblem.in_range decides with three column products from this many probes on.
+FAST_RANGE_MIN_PROBES = 4096
+# Bound on the relative rounding error between two evaluations of a 3-term dot product
+# (2 gamma_3 = 6.7e-16, with a margin of 15): not a tolerance, no decision depends on it.
+_DOT_ERROR = 1e-14
+
+
+class _Weights:
+    """Bronnimann-Goodrich's log-weights, with the sampling factors ``-exp(-(logw - max))`` kept.
+
+    Sampling needs ``exp(-(logw - max logw))`` for every group each round; it
+    changes only where a range doubled the weights (or everywhere when the
+    maximum moved), so only those entries are recomputed (the same numbers).
+    """
+
+    def __init__(self, G: int):
+        self.logw = np.zeros(G)
+        self._max = self.logw.max()
+        self._negf = -np.exp(-(self.logw - self._max))
+
+    def double(self, mask) -> None:
+        i = np.flatnonzero(mask)
+        self.logw[i] += math.log(2.0)
+        m = self.logw.max()
+        if m == self._max:
+            self._negf[i] = -np.exp(-(self.logw[i] - m))
+        else:
+            self._max = m
+            self._negf = -np.exp(-(self.logw - m))
+
+    def sample(self, rng, size: int) -> np.ndarray:
+        """The groups :func:`_weighted_sample` draws from ``logw`` (the same draw; order may differ)."""
+        size = min(size, len(self.logw))
+        u = rng.random(len(self.logw))
+        # -(log(u) * f) == log(u) * (-f) exactly: IEEE products are symmetric in sign.
+        return _smallest(np.log(u) * self._negf, size)
+
+
+def _smallest(x: np.ndarray, size: int) -> np.ndarray:
+    """The entries ``np.argpartition(x, size - 1)[:size]`` picks (NaN last), sorted when found faster.
+
+    The ``size``-th smallest of every 32nd entry bounds the ``size``-th
+    smallest of all from above, so only the entries below it are partitioned.
+    When the cut falls between equal values (any of them would do) the full
+    partition decides, as before.
+    """
+    n = len(x)
+    if n > 4096 and n >= 64 * size:
+        t = np.partition(x[::32], size - 1)[size - 1]
+        if math.isfinite(t):
+            cand = np.flatnonzero(x <= t)
+            if len(cand) == size:
+                return cand
+            sub = x[cand]
+            part = np.argpartition(sub, size)
+            if sub[part[:size]].max() < sub[part[size]]:
+                return np.sort(cand[part[:size]])
+    return np.argpartition(x, size - 1)[:size]
+
+
 def _weighted_sample(rng, logw: np.ndarray, size: int) -> np.ndarray:
     """Weighted sample without replacement (Efraimidis-Spirakis keys), O(G)."""
     size = min(size, len(logw))
@@ -324,18 +428,19 @@ def bronnimann_goodrich(problem: CoverProblem, seed=0, growth: float = 1.25, pai
     total = 0
     max_total = max_total or 200 * G + 1000
     while True:
-        logw = np.zeros(G)
+        weights = _Weights(G)
         rounds = int(math.ceil(4 * c * math.log(max(G / c, 2.0)))) + 4
         for _ in range(rounds):
             total += 1
             bud.tick(total, None, "selecting probes (Bronnimann-Goodrich rounds)")
-            net = _weighted_sample(rng, logw, c)
+            # The order of the net's groups is immaterial: verify, prune and _finish sort them.
+            net = weights.sample(rng, c)
             ok, f, dirs = problem.verify(net)
             if ok:
                 raw = len(net)
-                chosen = problem.prune(net, logw) if prune else sorted(net)
+                chosen = problem.prune(net, weights.logw) if prune else sorted(net)
                 return _finish(problem, chosen, "bronnimann-goodrich", raw, rounds=total, final_c=c)
-            logw[problem.in_range(dirs[0])] += math.log(2.0)
+            weights.double(problem.in_range(dirs[0]))
             if total >= max_total:
                 raise SolverError("Bronnimann-Goodrich did not converge")
         if c >= G:
@@ -640,7 +745,7 @@ def best_subset_of_size(probes: ProbeSet, eps: float, k: int, seed=0, steps: int
     k = integer("k", k)
     bud = as_budget(budget)
     e = require_eps(eps)
-    full = farthest_point(probes.rows, 2 * e)
+    full = probes_farthest(probes, 2 * e)
     if not full.bounded:
         raise InvalidInputError("the candidate probes leave S unbounded: no subset can reach a finite quality")
     base = CoverProblem(probes, e, full.gamma)
