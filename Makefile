@@ -33,7 +33,7 @@ $(STAMP): pyproject.toml requirements/constraints.txt
 	@if [ -e $(VENV) ] && [ "$$($(PY) -c '$(PY_ID_CODE)' 2>/dev/null)" != "$(PY_ID)" ]; then \
 	  echo "make: $(VENV) was not made from $(PY_ID); rebuilding it"; rm -rf $(VENV); fi
 	@test -x $(PY) || $(PYTHON) -m venv $(VENV)
-	$(PY) -m pip install --quiet -c requirements/constraints.txt -e '.[test,notebooks,bench]'
+	$(PY) -m pip install --quiet -c requirements/constraints.txt -e '.[test,notebooks,bench,distributed]'
 	$(PY) -m ipykernel install --sys-prefix --name python3 >/dev/null
 	@echo '$(PY_ID)' > $@
 

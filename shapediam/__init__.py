@@ -17,25 +17,41 @@ named by the concept of the papers they implement and imported on their own
   polytope, duality, probe selection, pose estimation).
 """
 
-from .diameter import DiameterFunction, diameter_function, width_bruteforce
-from .errors import (
-    DegenerateGeometryError,
-    FileFormatError,
-    GeometryError,
-    InvalidDiameterFunctionError,
-    InvalidInputError,
-    ShapediamError,
-    SigmaEquivalentError,
-    SolverError,
-    UniqueFamilyError,
-)
-from .io import Part, read_parts
-from .plan import GraspNode, Leaf, Plan, read_plan, write_plan
-from .polygon import Polygon, convex_hull
-from .reconstruction import diameter_from_phi_t, lemma1_counts, phi_t_from_diameter, same_diameter_function
-from .squeeze import TransferFunction, transfer_function
-from .validity import printed_conditions, validate_diameter_function
+# PEP 562: the names below are imported on first use (``from shapediam import
+# Polygon``, ``shapediam.Polygon``), so that ``import shapediam`` -- and with it
+# ``shapediam --help`` -- loads neither numpy nor the algorithm modules.
+_LAZY = {
+    "DiameterFunction": "diameter", "diameter_function": "diameter", "width_bruteforce": "diameter",
+    "DegenerateGeometryError": "errors", "FileFormatError": "errors", "GeometryError": "errors",
+    "InvalidDiameterFunctionError": "errors", "InvalidInputError": "errors", "ShapediamError": "errors",
+    "SigmaEquivalentError": "errors", "SolverError": "errors", "UniqueFamilyError": "errors",
+    "Part": "io", "read_parts": "io",
+    "GraspNode": "plan", "Leaf": "plan", "Plan": "plan", "read_plan": "plan", "write_plan": "plan",
+    "Polygon": "polygon", "convex_hull": "polygon",
+    "diameter_from_phi_t": "reconstruction", "lemma1_counts": "reconstruction",
+    "phi_t_from_diameter": "reconstruction", "same_diameter_function": "reconstruction",
+    "TransferFunction": "squeeze", "transfer_function": "squeeze",
+    "printed_conditions": "validity", "validate_diameter_function": "validity",
+}
 
+
+def __getattr__(name: str):
+    """Import a re-exported name's module on first access and cache the name here."""
+    if name == "__version__":  # importlib.metadata alone costs more than the rest of `shapediam --help`
+        globals()[name] = value = _version()
+        return value
+    module = _LAZY.get(name)
+    if module is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    import importlib
+
+    value = getattr(importlib.import_module(f".{module}", __name__), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_LAZY) | {"__version__"})
 
 
 def _version() -> str:
@@ -57,8 +73,6 @@ def _version() -> str:
     except (OSError, KeyError, tomllib.TOMLDecodeError):
         return "0+unknown"
 
-
-__version__ = _version()
 
 __all__ = [
     "Polygon",

@@ -31,7 +31,6 @@ from __future__ import annotations
 
 import math
 import os
-import sys
 import time
 from typing import Callable
 
@@ -99,11 +98,10 @@ def format_seconds(s: float) -> str:
 
 
 def stderr_progress(message: str) -> None:
-    """Progress callback printing one line to standard error."""
-    try:
-        print(message, file=sys.stderr, flush=True)
-    except (OSError, ValueError):  # a closed stderr must not stop the work
-        pass
+    """Progress callback printing one line to standard error (nothing when stderr is closed or full)."""
+    from .cli._batch import stderr_line  # the one guarded stderr writer (never into stdout, never failing)
+
+    stderr_line(message)
 
 
 def _memory_limit(value) -> int:

@@ -26,6 +26,7 @@ from __future__ import annotations
 import math
 import numbers
 import operator
+import os
 
 import numpy as np
 
@@ -46,6 +47,7 @@ __all__ = [
     "flag",
     "instance",
     "sequence",
+    "path",
     "require_positive",
 ]
 
@@ -259,6 +261,19 @@ def sequence(name: str, value, *, max_len: int | None = None) -> list:
     if max_len is not None and len(items) > max_len:  # a generator has no len() until it is read
         raise InvalidInputError(f"{name} has {len(items)} items, above the limit of {max_len}")
     return items
+
+
+def path(name: str, value):
+    """``value`` itself when it is a file path (a str, bytes or ``os.PathLike``; ``"-"`` included).
+
+    Raises
+    ------
+    InvalidTypeError
+        None, a number, a Plan or anything else that is not a path.
+    """
+    if not isinstance(value, (str, bytes, os.PathLike)):
+        raise InvalidTypeError(f"{name} must be a file path (str or os.PathLike), got {_describe(value)}")
+    return value
 
 
 def require_positive(name: str, value) -> float:

@@ -34,6 +34,7 @@ from functools import cached_property
 
 import numpy as np
 
+from . import checks as _checks
 from .checks import rng as _checked_rng
 
 from .budget import as_budget
@@ -257,12 +258,13 @@ class PolygonFamily:
         return self.member(self.centre)
 
     # -- sampling ----------------------------------------------------------------------------------
-    def _chord(self, y, direc, lower=None, upper=None):
-        """Range of s with ``lower <= centre + N (y + s direc) <= upper`` (default ``0`` and ``t``)."""
+    def _chord(self, y, direc, lower=None, upper=None, centre=None):
+        """Range of s with ``lower <= centre + N (y + s direc) <= upper`` (default ``0``, ``t``, ``t / 2``)."""
         lower = np.zeros(self.Z) if lower is None else lower
         upper = self._t if upper is None else upper
+        centre = self.centre if centre is None else centre
         N = self.null_basis
-        a = self.centre + N @ y
+        a = centre + N @ y
         da = N @ direc
         lo, hi = -np.inf, np.inf
         with np.errstate(divide="ignore", invalid="ignore"):
@@ -331,15 +333,21 @@ class PolygonFamily:
             method = "rejection" if k <= 5 else "hit-and-run"
         N = self.null_basis
         out = []
+        # Drawn and tested at unit scale (divided by a power of two near the largest length, exact):
+        # differences such as hi - lo overflow for parts near 1e308. Scaling by a power of two
+        # commutes with every rounding, so the draws are those of the unscaled formulas.
+        sc = math.ldexp(1.0, math.frexp(float(self._t.max()))[1] - 1)
+        c_u, lower_u, upper_u = self.centre / sc, lower / sc, upper / sc
         if method == "rejection":
             lo, hi = self._bounding_box
+            lo_u, hi_u = lo / sc, hi / sc
             tries = 0
             while len(out) < count:
                 bud.tick(len(out), count, "sampling family members (rejection)")
-                ys = rng.uniform(lo, hi, size=(max(64, 4 * count), k))
-                a = self.centre + ys @ N.T
-                ok = np.all((a >= lower) & (a <= upper), axis=1)
-                out.extend(a[ok][: count - len(out)])
+                ys = rng.uniform(lo_u, hi_u, size=(max(64, 4 * count), k))
+                a = c_u + ys @ N.T
+                ok = np.all((a >= lower_u) & (a <= upper_u), axis=1)
+                out.extend(a[ok][: count - len(out)] * sc)
                 tries += 1
                 if tries > 10000:
                     raise InvalidInputError("rejection sampling failed; use method='hit-and-run'")
@@ -350,13 +358,13 @@ class PolygonFamily:
             while len(out) < count:
                 d = rng.normal(size=k)
                 d /= np.linalg.norm(d)
-                lo_s, hi_s = self._chord(y, d, lower, upper)
+                lo_s, hi_s = self._chord(y, d, lower_u, upper_u, c_u)  # y at unit scale
                 y = y + rng.uniform(lo_s, hi_s) * d
                 step += 1
                 if step & 0x3F == 0:
                     bud.tick(len(out), count, "sampling family members (hit-and-run)")
                 if step > burn and step % thin == 0:
-                    out.append(np.clip(self.centre + N @ y, lower, upper))
+                    out.append(np.clip(c_u + N @ y, lower_u, upper_u) * sc)
         else:
             raise InvalidInputError(f"unknown sampling method {method!r}")
         return _ro(np.array(out).reshape(count, self.Z))
@@ -461,7 +469,9 @@ def _same_polygon(P: Polygon, Q: Polygon) -> bool:
 
 def distinct_polygons(polys) -> bool:
     """No two of the polygons equal up to translation."""
-    polys = list(polys)
+    polys = _checks.sequence("polys", polys)
+    for i, P in enumerate(polys):
+        _checks.instance(f"polys[{i}]", P, Polygon)
     return all(not _same_polygon(polys[i], polys[j]) for i in range(len(polys)) for j in range(i + 1, len(polys)))
 
 
@@ -473,6 +483,7 @@ def is_family_member(polygon, d: DiameterFunction) -> bool:
     """
     from .reconstruction import pieces_agree, same_phi_t
 
+    _checks.instance("d", d, DiameterFunction)
     P = polygon if isinstance(polygon, Polygon) else Polygon(polygon)
     if P.hull_used:
         return False

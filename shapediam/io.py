@@ -23,9 +23,12 @@ import tempfile
 import threading
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from .errors import FileFormatError, GeometryError, InvalidInputError, OutputError
-from .polygon import Polygon
+
+if TYPE_CHECKING:  # imported where used, so that the CLI's parser (and --help) needs no numpy
+    from .polygon import Polygon
 
 __all__ = ["Part", "read_json", "read_parts", "parts_to_json", "write_json_atomic", "write_bytes_atomic", "dumps",
            "read_input_bytes", "write_stdout", "parse_size", "max_input_size", "input_size_limit",
@@ -257,6 +260,7 @@ def parse_parts(data, source: str = "parts file") -> list[Part]:
     GeometryError
         A vertex list is no part (too few points, non-finite, degenerate).
     """
+    from .polygon import Polygon
     from .schemas import check
 
     check("parts", data, source)
@@ -283,11 +287,16 @@ def _is_number(x) -> bool:
 
 def read_parts(path) -> list[Part]:
     """Read a parts file (``docs/formats.md``, "Parts file") into named polygons."""
+    from .checks import path as _path
+
+    _path("path", path)
     return parse_parts(read_json(path, "parts file"), _describe(path, "parts file"))
 
 
 def parts_to_json(parts) -> dict:
     """The parts-file structure for ``(name, polygon)`` pairs or Parts."""
+    from .polygon import Polygon
+
     out = []
     for p in parts:
         name, poly = (p.name, p.polygon) if isinstance(p, Part) else p

@@ -792,8 +792,12 @@ def closing_signs(segments: Segments, method: str = "auto", all_solutions: bool 
     -------
     MinimalResult
     """
+    from .checks import flag, instance
+
+    instance("segments", segments, Segments)
     if not isinstance(method, str) or method not in ALL_METHODS:
         raise InvalidInputError(f"unknown method {method!r}; choose one of {', '.join(ALL_METHODS)}")
+    all_solutions = flag("all_solutions", all_solutions)
     bud = as_budget(budget, time_limit, "minimal time limit")
     try:
         if method == "auto":
@@ -816,6 +820,12 @@ _SOLVERS = {"brute": _brute, "mitm": _mitm, "milp": _milp, "dp": _dp, "schroeppe
 # -- polygons --------------------------------------------------------------------------------
 def polygon_from_signs(segments: Segments, signs) -> Polygon:
     """The convex polygon whose edges are ``signs_i v_i`` sorted by angle."""
+    from .checks import instance, real, sequence
+
+    instance("segments", segments, Segments)
+    signs = sequence("signs", signs)
+    for i, s in enumerate(signs):
+        real(f"signs[{i}]", s)
     arr = arrange(segments, signs)
     return Polygon(np.array(arr.vertices, dtype=float))
 

@@ -257,8 +257,16 @@ def plan_to_json(plan: Plan) -> dict:
 
 def read_plan(path) -> Plan:
     """Read a plan file (``docs/formats.md``, "Plan file")."""
+    from .checks import path as _path
+
+    _path("path", path)
     return plan_from_json(read_json(path, "plan file"), f"plan file {str(path)!r}")
 
 
 def write_plan(path, plan: Plan) -> None:
+    """Write ``plan`` to the file ``path`` (atomically); note the order: path first."""
+    from .checks import instance, path as _path
+
+    _path("path", path)
+    instance("plan", plan, Plan)
     write_json_atomic(path, plan.to_json())

@@ -198,7 +198,7 @@ class PiecewiseSinusoid:
         if len(bad):
             i = int(bad[0])
             raise InvalidInputError(
-                f"piece {i}: amplitude l = {l[i]} must be > 0 (spec: d = l cos(phi + alpha) with l > 0)")
+                f"piece {i}: amplitude l = {l[i]} must be > 0 (each piece is d = l cos(phi + alpha) with l > 0)")
         order = np.argsort(s, kind="stable")
         s, e, l, a = s[order], e[order], l[order], a[order]
         empty = np.flatnonzero(e <= s)

@@ -37,6 +37,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .budget import Budget, as_budget
+from .checks import SMALLEST, flag, instance, integer, nonnegative, positive
 from .errors import InvalidInputError
 from .graph import PartLibrary
 from .plan import GraspNode, Leaf, Plan
@@ -144,6 +145,8 @@ def reading_branches(node: GraspNode, diameter: float, eps: float) -> list[int]:
     region of branch value ``L`` is the closed cell between the midpoints to
     its neighbours.
     """
+    if not isinstance(node, GraspNode):
+        instance("node", node, GraspNode)
     vals = [b[0] for b in node.branches]
     first: dict[float, int] = {}
     for i, v in enumerate(vals):
@@ -197,10 +200,25 @@ def verify_plan(parts, plan: Plan, eps: float | None = None, max_failures: int =
     -------
     VerificationReport
     """
-    from .checks import instance, positive
-
     instance("plan", plan, Plan)
     eps = positive("eps", plan.eps if eps is None else eps)
+    max_failures = integer("max_failures", max_failures, low=0)
+    check_shared = flag("check_shared", check_shared)
+    rotation_error = nonnegative("rotation_error", rotation_error)
+    tolerances = flag("tolerances", tolerances)
+    return _verify(parts, plan, eps, max_failures, check_shared, rotation_error, tolerances, time_limit, budget)
+
+
+def _verify(parts, plan: Plan, eps: float, max_failures: int, check_shared: bool, rotation_error: float,
+            tolerances: bool, time_limit, budget) -> VerificationReport:
+    """:func:`verify_plan` on checked arguments.
+
+    ``eps`` may be any positive finite float here, also outside the range
+    :func:`shapediam.checks.positive` accepts: without ``check_shared`` it is
+    only added to and subtracted from readings (:func:`reading_branches`), so
+    :func:`noise_tolerance` probes eps up to the size of a part near 1e308 or
+    1e-308.
+    """
     lib = parts if isinstance(parts, PartLibrary) else PartLibrary(parts)
     index = {n: i for i, n in enumerate(lib.names)}
     missing = [p for p in plan.parts if p not in index]
@@ -330,13 +348,18 @@ def _largest_passing(ok, lo: float, hi: float, resolution: float, budget: Budget
     """
     if ok(hi):
         return hi
-    steps = max(1, math.ceil(math.log2(max((hi - lo) / resolution, 1.0))))
+    ratio = (hi - lo) / resolution
+    if math.isinf(ratio):  # a range near 1e308 and a small resolution: in logarithms
+        ratio = 2.0 ** min(math.log2(hi - lo) - math.log2(resolution), 1023.0)
+    steps = max(1, math.ceil(math.log2(max(ratio, 1.0))))
     k = 0
     while hi - lo > resolution:
         k += 1
         if budget is not None:
             budget.tick(k, steps, what)
         mid = (lo + hi) / 2
+        if math.isinf(mid):  # lo + hi overflowed (both near 1e308); halving first is exact there
+            mid = lo / 2 + hi / 2
         if ok(mid):
             lo = mid
         else:
@@ -353,6 +376,8 @@ def rotation_tolerance(parts, plan: Plan, eps: float | None = None, rel: float =
     ``pi / 2`` when any error is survived. ``time_limit`` / ``budget`` as
     in :func:`verify_plan`.
     """
+    instance("plan", plan, Plan)
+    rel = positive("rel", rel)
     lib = parts if isinstance(parts, PartLibrary) else PartLibrary(parts)
     bud = as_budget(budget, time_limit, "verify time limit")
 
@@ -403,13 +428,21 @@ def noise_tolerance(parts, plan: Plan, rel: float = NOISE_RESOLUTION, time_limit
     returns 0.0 when the plan fails already at ``rel`` times its eps.
     ``time_limit`` / ``budget`` as in :func:`verify_plan`.
     """
+    instance("plan", plan, Plan)
+    rel = positive("rel", rel)
     lib = parts if isinstance(parts, PartLibrary) else PartLibrary(parts)
     bud = as_budget(budget, time_limit, "verify time limit")
 
     def ok(e):
-        return verify_plan(lib, plan, eps=e, max_failures=0, check_shared=False, budget=bud).correct
+        # Probes up to the part's size, which may pass checks.LARGEST (or sit below checks.SMALLEST):
+        # _verify takes any positive eps, and plan and rel were checked above.
+        return _verify(lib, plan, e, 0, False, 0.0, False, None, bud).correct
 
-    tiny = plan.eps * rel
+    eps = positive("the plan's eps", plan.eps)
+    tiny = eps * rel
+    if not tiny >= SMALLEST:  # also the bisection's resolution: it must not underflow
+        raise InvalidInputError(f"rel * the plan's eps = {tiny:.6g} is too small to bisect with "
+                                f"(at least {SMALLEST:g})")
     if not ok(tiny):
         return 0.0
-    return _largest_passing(ok, tiny, lib.scale, rel * plan.eps, bud, "noise tolerance (bisection step)")
+    return _largest_passing(ok, tiny, lib.scale, rel * eps, bud, "noise tolerance (bisection step)")

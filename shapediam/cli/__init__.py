@@ -34,12 +34,22 @@ class _Parser(argparse.ArgumentParser):
         raise UsageError(f"{self.prog}: {message}")
 
 
-def build_parser() -> argparse.ArgumentParser:
-    from .. import __version__
+class _VersionAction(argparse.Action):
+    """``--version``; the version is looked up only when asked for (importlib.metadata is slow to import)."""
 
+    def __init__(self, option_strings, dest=argparse.SUPPRESS, default=argparse.SUPPRESS, help=None):
+        super().__init__(option_strings=option_strings, dest=dest, default=default, nargs=0, help=help)
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        from .. import __version__
+
+        parser._print_message(f"shapediam {__version__}\n", sys.stdout)
+        parser.exit()
+
+
+def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="shapediam", description="Shape from diameter and optimal probing, executable.")
-    parser.add_argument("--version", action="version", version=f"shapediam {__version__}",
-                        help="print the installed version and exit")
+    parser.add_argument("--version", action=_VersionAction, help="print the installed version and exit")
     from ._common import add_max_input_size_option
 
     add_max_input_size_option(parser, top_level=True)
@@ -107,8 +117,10 @@ def main(argv=None) -> int:
     prog = "shapediam"
     with _sigterm_as_interrupt():
         try:
-            args = build_parser().parse_args(argv)
+            args, extra = build_parser().parse_known_args(argv)
             prog = f"shapediam {args.command}"
+            if extra:  # argparse would blame the top-level parser ("shapediam:"); name the subcommand
+                raise UsageError(f"{prog}: unrecognized arguments: {' '.join(extra)}")
             from ..io import input_size_limit
             from ._common import check_file_arguments
 
@@ -135,12 +147,9 @@ def main(argv=None) -> int:
 
 def _say(line: str) -> None:
     """One line on standard error, if there is a standard error to write to."""
-    if sys.stderr is None:
-        return
-    try:
-        print(line, file=sys.stderr, flush=True)
-    except (OSError, ValueError):
-        pass
+    from ._batch import stderr_line
+
+    stderr_line(line)
 
 
 def _one_line(exc) -> str:

@@ -15,7 +15,26 @@ import sys
 
 from ..errors import ShapediamError, TimeLimitError
 
-__all__ = ["part_error", "is_part_failure", "failed_exit"]
+__all__ = ["part_error", "is_part_failure", "failed_exit", "stderr_line"]
+
+
+def stderr_line(line: str) -> None:
+    """Write one line to standard error, or nothing when there is none to write to.
+
+    Never ``print(file=sys.stderr)`` bare: with stderr closed (``2>&-``)
+    ``sys.stderr`` is None and print() would put the line into the JSON on
+    standard output; a full stderr (``2>/dev/full``) must change neither the
+    output nor the exit status. Used by the warnings, the progress lines and
+    the batch summary alike.
+    """
+    stream = sys.stderr
+    if stream is None:
+        return
+    try:
+        stream.write(line + "\n")
+        stream.flush()
+    except (OSError, ValueError):  # full, or closed under us
+        pass
 
 
 def part_error(part, exc: ShapediamError) -> dict:
@@ -37,11 +56,5 @@ def failed_exit(command: str, records: list[dict], noun: str = "part") -> int:
     label = f"{noun} {first['name']!r}" if first.get("name") is not None else f"{noun} {i}"
     line = (f"shapediam {command}: {len(bad)} of {len(records)} {noun}s failed (see their \"error\" field); "
             f"{label}: {first['error']}")
-    # Never print(file=sys.stderr) bare: with stderr closed (2>&-) sys.stderr is None and print() would put
-    # the line into the JSON on standard output; a full stderr must not turn exit 1 into a traceback.
-    if sys.stderr is not None:
-        try:
-            print(line, file=sys.stderr, flush=True)
-        except (OSError, ValueError):
-            pass
+    stderr_line(line)
     return 1

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import math
 import os
+import stat
 import sys
 
 from ..errors import InvalidInputError, OutputError
@@ -43,9 +44,15 @@ def size_value(text: str) -> int:
         raise argparse.ArgumentTypeError(str(exc)) from None
 
 
+_EMPTY_OUTPUT = "-o was given an empty file name (an unset variable?); use '-' for standard output"
+
+
 def emit(obj, args) -> None:
     """Print JSON to stdout, or write it to ``args.output`` (``-`` is stdout) without destroying anything."""
     out = getattr(args, "output", None)
+    if out == "":
+        # `-o "$OUT"` with OUT unset: printing to stdout instead would hide the mistake.
+        raise OutputError(_EMPTY_OUTPUT)
     if out and out != STDIO:
         write_json_atomic(out, obj)
     else:
@@ -71,6 +78,8 @@ def check_file_arguments(args) -> None:
     if len(from_stdin) > 1:
         raise InvalidInputError(f"only one input can come from standard input ('-'), not {' and '.join(from_stdin)}")
     out = getattr(args, "output", None)
+    if out == "":
+        raise OutputError(_EMPTY_OUTPUT)
     if not out or out == STDIO:
         return
     try:
@@ -78,14 +87,19 @@ def check_file_arguments(args) -> None:
     except OSError:
         return  # a new file (or one the writer will report) cannot be an input
     for label, value in inputs:
-        if os.fspath(value) == STDIO:
-            continue
+        is_stdin = os.fspath(value) == STDIO
         try:
-            st_in = os.stat(value)
-        except OSError:
+            # '-': the file behind standard input (`family - -o parts.json < parts.json` would destroy it)
+            st_in = os.fstat(sys.stdin.fileno()) if is_stdin else os.stat(value)
+        except (AttributeError, OSError, ValueError):  # closed stdin (None), a StringIO without a descriptor
             continue
+        if is_stdin and not stat.S_ISREG(st_in.st_mode):
+            continue  # a pipe, a terminal, /dev/null: nothing that writing -o could destroy
         if (st_in.st_dev, st_in.st_ino) == (st_out.st_dev, st_out.st_ino):
-            same = "" if os.fspath(value) == os.fspath(out) else f" (the same file as {os.fspath(value)!r})"
+            if is_stdin:
+                same = " (standard input is that file)"
+            else:
+                same = "" if os.fspath(value) == os.fspath(out) else f" (the same file as {os.fspath(value)!r})"
             raise OutputError(f"-o {out!r} is the {label} input{same}; writing it would destroy the input, "
                               "choose another output file")
 
@@ -185,11 +199,11 @@ def warn(record: dict, message: str, command: str) -> None:
     command : str
         The subcommand's name, for the stderr prefix.
     """
-    import sys
+    from ._batch import stderr_line
 
     text = " ".join(message.split())
     record.setdefault("warnings", []).append(text)
-    print(f"shapediam {command}: warning: {text}", file=sys.stderr, flush=True)
+    stderr_line(f"shapediam {command}: warning: {text}")  # closed or full stderr: the JSON still has it
 
 
 def seconds_value(text: str) -> float:
@@ -200,7 +214,15 @@ def seconds_value(text: str) -> float:
         raise argparse.ArgumentTypeError(f"expected a number of seconds, got {text!r}") from None
     if not (math.isfinite(x) and x > 0):
         raise argparse.ArgumentTypeError(f"expected a positive number of seconds, got {text!r}")
-    return _checked("positive", text, x)
+    # A time limit is compared with clock readings, not multiplied by tolerances: its bounds are
+    # about time (a billion seconds is 31 years; below 1e-290 s a deadline is no different from now).
+    from ..checks import SMALLEST
+
+    if x > 1e9:
+        raise argparse.ArgumentTypeError(f"expected at most 1e9 seconds (about 31 years), got {text!r}")
+    if x < SMALLEST:
+        raise argparse.ArgumentTypeError(f"expected at least {SMALLEST:g} seconds, got {text!r}")
+    return x
 
 
 def add_budget_options(p: argparse.ArgumentParser, time_limit: bool = True) -> None:

@@ -9,9 +9,7 @@ status is 1 (``docs/formats.md``).
 
 from __future__ import annotations
 
-from ..diameter import diameter_function
 from ..errors import InvalidInputError, ShapediamError
-from ..family import MAX_COUNT, PolygonFamily, is_family_member
 from ..io import parts_to_json, read_parts
 from ._batch import failed_exit, is_part_failure, part_error
 from ._common import add_budget_options, add_output_option, budget_from_args, emit, positive_int, seed_int
@@ -29,6 +27,8 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
+    from ..family import MAX_COUNT  # numpy: imported when used, not for --help
+
     parts = read_parts(args.parts)
     budget = budget_from_args(args)
     if args.count > MAX_COUNT:
@@ -54,6 +54,9 @@ def run(args) -> int:
 
 def _members(part, count: int, seed, budget) -> list:
     """``count`` checked ``(name, polygon)`` members of ``part``'s family."""
+    from ..diameter import diameter_function
+    from ..family import PolygonFamily, is_family_member
+
     # Messages need not name the part: its record in "sources" does.
     d = diameter_function(part.polygon)
     fam = PolygonFamily.from_diameter(d)

@@ -8,10 +8,11 @@ from __future__ import annotations
 
 from ..errors import InvalidInputError, ShapediamError
 from ..io import _describe, read_json, read_parts
-from ..minimal import METHODS, minimal_from_segments, minimal_polygons
-from ..segments import parse_segments
 from ._batch import failed_exit, is_part_failure, part_error
 from ._common import add_budget_options, add_output_option, budget_from_args, emit, seconds_value
+
+# shapediam.minimal.METHODS, copied so that the parser (--help) needs no numpy; a test keeps them equal.
+METHODS = ("brute", "mitm", "milp", "auto")
 
 
 def register(sub) -> None:
@@ -21,7 +22,9 @@ def register(sub) -> None:
     p.add_argument("--segments", metavar="SEGS", help='segments file: {"segments": [[length, angle], ...]} '
                                                        'or {"vectors": [[dx, dy], ...]}')
     p.add_argument("--all", action="store_true", help="every minimal polygon up to translation")
-    p.add_argument("--method", choices=METHODS, default="mitm", help="search method (default mitm)")
+    p.add_argument("--method", choices=METHODS, default="auto",
+                   help="search method (default auto: a bitset DP for small integer sums, else meet in the middle, "
+                        "else Schroeppel-Shamir when its tables would not fit)")
     p.add_argument("--timeout", metavar="SECONDS", type=seconds_value, default=60.0,
                    help="give up (exit 2) when the search for one part, with the checks of its polygons, "
                         "takes longer (default 60)")
@@ -31,6 +34,9 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
+    from ..minimal import minimal_from_segments, minimal_polygons  # numpy: not for --help
+    from ..segments import parse_segments
+
     if (args.parts is None) == (args.segments is None):
         raise InvalidInputError("give either PARTS or --segments SEGS (exactly one)")
     if args.segments is not None:

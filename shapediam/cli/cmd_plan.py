@@ -35,7 +35,10 @@ def register(sub) -> None:
     p.add_argument("--variant", choices=["package", "paper"], default=None,
                    help="suboptimal: the package's corrected planner (default) or the paper's as printed")
     p.add_argument("--leaf-rule", default=None, metavar="RULE",
-                   help="optimal: separable (default) or spec; paper-optimal: text (default) or pseudocode")
+                   help="optimal: separable (default; a leaf only for parts no grasp sequence tells apart) or "
+                        "sigma-equivalent (a leaf as soon as the parts left are pairwise sigma-equivalent, the "
+                        "printed OPT_GRASP's rule; 'spec' is its deprecated old name); "
+                        "paper-optimal: text (default) or pseudocode")
     p.add_argument("--factor", type=positive_float, default=None,
                    help="paper-optimal: graph join threshold as a multiple of eps (default 1, the paper's G_eps)")
     add_budget_options(p)

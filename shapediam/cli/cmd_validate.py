@@ -15,7 +15,6 @@ from __future__ import annotations
 
 from ..errors import ShapediamError
 from ..io import _describe, read_json
-from ..validity import function_records, parse_function, validate_diameter_function
 from ._batch import failed_exit
 from ._common import add_output_option, emit
 
@@ -25,11 +24,15 @@ def register(sub) -> None:
     p.add_argument("function", metavar="FUNC",
                    help='function file: {"pieces": [{"start", "end", "l", "alpha"}, ...]} covering [0, pi) '
                         "or [0, 2 pi), or what 'shapediam diameter' prints (a list of such records)")
+    p.add_argument("--quiet", "-q", action="store_true",
+                   help="accepted like the other subcommands' --quiet; no effect (validate prints no progress)")
     add_output_option(p)
     p.set_defaults(func=run)
 
 
 def run(args) -> int:
+    from ..validity import function_records  # numpy: imported when used, not for --help
+
     source = _describe(args.function, "function file")
     records, many = function_records(read_json(args.function, "function file"), source)
     if not many:
@@ -50,4 +53,6 @@ def run(args) -> int:
 
 
 def _result(record: dict, source: str) -> dict:
+    from ..validity import parse_function, validate_diameter_function
+
     return validate_diameter_function(parse_function(record, source)).as_dict()

@@ -91,6 +91,9 @@ def plan_parts(parts, eps: float, planner: str = DEFAULT_PLANNER, *, time_limit:
     if search_time_limit is not None and (isinstance(search_time_limit, bool) or not isinstance(
             search_time_limit, (int, float)) or not (math.isfinite(search_time_limit) and search_time_limit > 0)):
         raise InvalidInputError(f"search_time_limit must be a positive number of seconds, got {search_time_limit!r}")
+    from ..checks import flag
+
+    fallback = flag("fallback", fallback)
     b = as_budget(budget, time_limit, "time limit")
     func = get_planner(planner)
     if planner != "optimal":

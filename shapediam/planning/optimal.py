@@ -51,11 +51,16 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..budget import Budget, as_budget
-from ..errors import ShapediamError, TimeLimitError
+from ..errors import InvalidInputError, ShapediamError, TimeLimitError
 from ..plan import GraspNode, Leaf, Plan, sigma_equivalent_records
 from .hypotheses import HypothesisSpace
 
-__all__ = ["plan", "OptimalSolver", "PlanningTimeout", "optimal_length", "plan_with_states"]
+__all__ = ["plan", "OptimalSolver", "PlanningTimeout", "optimal_length", "plan_with_states", "LEAF_RULES"]
+
+# The leaf rules plan() takes, by the names plans report, with HypothesisSpace's name for each.
+# "spec" is the deprecated old name of "sigma-equivalent" (still accepted; plans say "sigma-equivalent").
+LEAF_RULES = {"separable": "separable", "sigma-equivalent": "spec"}
+_DEPRECATED_LEAF_RULES = {"spec": "sigma-equivalent"}
 
 
 class PlanningTimeout(TimeLimitError):
@@ -267,9 +272,10 @@ def plan(parts, eps, *, max_grasps: int | None = None, time_limit: float | None 
         :class:`~shapediam.errors.ResourceLimitError` beyond the memory limit.
     require_split : bool
         Ablation: forbid grasps that split nothing (then the plan may be longer).
-    leaf_rule : {"separable", "spec"}
+    leaf_rule : {"separable", "sigma-equivalent"}
         ``"separable"`` (default): a leaf names several parts only when no
-        grasp sequence can tell its hypotheses apart. ``"spec"``: stop as soon
+        grasp sequence can tell its hypotheses apart. ``"sigma-equivalent"``
+        (``"spec"``, its deprecated old name, is accepted too): stop as soon
         as the parts left are pairwise sigma-equivalent (some pair of their
         stable orientations no single grasp separates), the weakest leaf
         a plan file and the verifier accept -- and the leaf rule of the printed
@@ -289,8 +295,12 @@ def plan(parts, eps, *, max_grasps: int | None = None, time_limit: float | None 
     continue from. ``tests/test_optimal.py`` checks lengths against
     :mod:`shapediam.planning.exhaustive`.
     """
+    if space is None:
+        name = _DEPRECATED_LEAF_RULES.get(leaf_rule, leaf_rule) if isinstance(leaf_rule, str) else leaf_rule
+        if name not in LEAF_RULES:
+            raise InvalidInputError(f"leaf_rule must be one of {tuple(LEAF_RULES)}, got {leaf_rule!r}")
     b = as_budget(budget, time_limit, "optimal planner time limit")
-    sp = space if space is not None else HypothesisSpace(parts, eps, leaf_rule=leaf_rule)
+    sp = space if space is not None else HypothesisSpace(parts, eps, leaf_rule=LEAF_RULES[name])
     sp.reserve(b)
     sp.budget = b  # the space's own long loops (separation depths) tick it too
     solver = OptimalSolver(sp, max_grasps=max_grasps, require_split=require_split, budget=b)
@@ -306,7 +316,8 @@ def plan(parts, eps, *, max_grasps: int | None = None, time_limit: float | None 
     ia, ib = np.nonzero(np.triu(sp.inseparable))
     sigma = sigma_equivalent_records(((sp.names[sp.part[i]], sp.phi[i], sp.names[sp.part[j]], sp.phi[j])
                                       for i, j in zip(ia, ib)), sp.names, 2 * sp.eps)
-    extras = {"sigma_equivalent": sigma, "leaf_rule": sp.leaf_rule,
+    rule = next(k for k, v in LEAF_RULES.items() if v == sp.leaf_rule)  # the public name, not "spec"
+    extras = {"sigma_equivalent": sigma, "leaf_rule": rule,
               "states_expanded": solver.expanded, "grasps_tried": solver.tried}
     out = Plan(sp.eps, planner_name, sp.names, root, extras)
     assert out.length == length
