@@ -172,26 +172,29 @@ def small_integers(sizes, cap, rows) -> None:
         for r in rows[-len(PEERS):]:
             r["instance"] = kind
         seg = equalset_to_mpfs(a)
-        row = {"family": "small", "n": n, "instance": kind, "method": "mitm", "seconds": None, "status": "",
-               "correct": None, "ratio_brute_over_method": None, "certified": None, "rejected_candidates": None}
-        if ("mitm",) in failed:
-            row["status"] = f"not run (failed at n = {failed[('mitm',)]})"
+        # "auto" is what a user gets by default (it picks the DP here); "mitm" is the method it replaced.
+        for method in ("auto", "mitm"):
+            row = {"family": "small", "n": n, "instance": kind, "method": method, "seconds": None, "status": "",
+                   "correct": None, "ratio_brute_over_method": None, "certified": None, "rejected_candidates": None}
+            if (method,) in failed:
+                row["status"] = f"not run (failed at n = {failed[(method,)]})"
+                rows.append(row)
+                continue
+            try:
+                dt, res = _run(seg, method, cap)
+            except SolverTimeout as exc:
+                row["status"] = f"undecided: {exc}"
+                failed[(method,)] = n
+                rows.append(row)
+                continue
+            ok = res.exists == truth
+            if res.exists:
+                ok = ok and is_equi_partition(a, equalset_certificate_from_mpfs(a, arrange(seg, res.solutions[0])))
+            row.update(seconds=dt, status="decided", correct=bool(ok), certified=res.certified,
+                       rejected_candidates=res.rejected, ran=res.method)
             rows.append(row)
-            continue
-        try:
-            dt, res = _run(seg, "mitm", cap)
-        except SolverTimeout as exc:
-            row["status"] = f"undecided: {exc}"
-            failed[("mitm",)] = n
-            rows.append(row)
-            continue
-        ok = res.exists == truth
-        if res.exists:
-            ok = ok and is_equi_partition(a, equalset_certificate_from_mpfs(a, arrange(seg, res.solutions[0])))
-        row.update(seconds=dt, status="decided", correct=bool(ok), certified=res.certified,
-                   rejected_candidates=res.rejected)
-        rows.append(row)
-        print(f"[bench_minimal] small n={n} {kind} mitm (package): {dt:.4g} s, correct={ok}", flush=True)
+            print(f"[bench_minimal] small n={n} {kind} {method} (package, ran {res.method}): {dt:.4g} s, "
+                  f"correct={ok}", flush=True)
 
 
 def main(quick: bool = False, sizes=None) -> dict:
@@ -285,19 +288,20 @@ def main(quick: bool = False, sizes=None) -> dict:
         ns = sorted({r["n"] for r in rows if r["family"] == family})
         ratios = {}
         for n in ns:
-            for peer in PEERS:
-                tp, tm = t(family, peer, n), t(family, "mitm", n)
-                if tp and tm:
-                    ratios[f"{label}_mitm_over_{peer}_n{n}"] = tm / tp
+            for ours in ("mitm", "auto"):
+                for peer in PEERS:
+                    tp, tm = t(family, peer, n), t(family, ours, n)
+                    if tp and tm:
+                        ratios[f"{label}_{ours}_over_{peer}_n{n}"] = tm / tp
         summary.update(ratios)
     series = {}
     for family, label in (("near 2^n", "numbers near 2^n"), ("small", "small integers")):
-        for method in ("brute", "mitm", "milp") + PEERS:
+        for method in ("brute", "mitm", "milp", "auto") + PEERS:
             ns = sorted({r["n"] for r in rows if r["family"] == family and r["method"] == method})
             pts = [(n, t(family, method, n)) for n in ns]
             pts = [(n, v) for n, v in pts if v]
             if pts:
-                name = {"mitm": "shapediam mitm", "brute": "shapediam brute", "milp": "shapediam MILP",
+                name = {"mitm": "shapediam mitm", "brute": "shapediam brute", "milp": "shapediam MILP", "auto": "shapediam auto",
                         "bitset_dp": "bitset DP", "horowitz_sahni": "Horowitz-Sahni"}[method]
                 series[f"{name}, {label}"] = tuple(zip(*pts))
     plot_loglog("bench_minimal", series, "numbers n", "EQUALSET_PARTITION: worst of yes/no")
