@@ -368,3 +368,77 @@ def test_sigterm_during_a_long_run_is_exit_130(tmp_path):
     assert proc.returncode == 130
     assert "interrupted (SIGTERM)" in one_line(err)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["g40.json"]
+
+
+# ---------------------------------------------------------------- review of issue 9: -o and '-', options
+
+
+@pytest.mark.parametrize("cmd", COMMANDS)
+def test_output_onto_the_file_behind_standard_input_is_refused(files, cmd):
+    # `shapediam family - --count 3 -o parts.json < parts.json` destroyed parts.json
+    argv, inputs = commands(files)[cmd]
+    victim = inputs[0]
+    before = victim.read_bytes()
+    argv = ["-" if a == victim else a for a in argv]
+    with open(victim, "rb") as stdin:
+        r = shapediam(*argv, "-o", victim, stdin=stdin, stdout=subprocess.PIPE)
+    assert r.returncode == 2 and r.stdout == ""
+    assert "would destroy the input" in one_line(r.stderr) and "standard input" in r.stderr
+    assert victim.read_bytes() == before
+
+
+def test_output_with_piped_standard_input_is_fine(files, tmp_path):
+    out = tmp_path / "d.json"
+    r = shapediam("diameter", "-", "-o", out, input=files["parts"].read_text(), stdout=subprocess.PIPE)
+    assert r.returncode == 0 and r.stderr == ""
+    assert [rec["name"] for rec in json.loads(out.read_text())] == ["tri", "house"]
+
+
+@pytest.mark.parametrize("cmd", COMMANDS)
+def test_empty_output_name_is_exit_2(files, tmp_path, capsys, monkeypatch, cmd):
+    # `-o "$OUT"` with OUT unset printed to standard output with exit 0
+    monkeypatch.chdir(tmp_path)
+    argv, _ = commands(files)[cmd]
+    code, out, err = run([*map(str, argv), "-o", ""], capsys)
+    assert code == 2 and out == ""
+    assert "empty file name" in one_line(err) and err.startswith(f"shapediam {argv[0]}: error: ")
+
+
+@pytest.mark.parametrize("cmd", COMMANDS)
+def test_unknown_option_names_the_subcommand(files, capsys, cmd):
+    argv, _ = commands(files)[cmd]
+    code, out, err = run([*map(str, argv), "--no-such-option"], capsys)
+    assert code == 2 and out == ""
+    assert one_line(err) == f"shapediam {argv[0]}: unrecognized arguments: --no-such-option\n"
+
+
+@pytest.mark.parametrize("cmd", COMMANDS)
+@pytest.mark.parametrize("flag", ["-q", "--quiet"])
+def test_every_file_command_takes_quiet(files, capsys, cmd, flag):
+    argv = list(map(str, commands(files)[cmd][0]))
+    code, expected, err = run(argv, capsys)
+    assert code == 0, err
+    code, out, err = run([*argv, flag], capsys)
+    assert code == 0 and err == ""
+    assert json.loads(out) == json.loads(expected)
+
+
+def test_leaf_rule_sigma_equivalent_and_its_deprecated_name_spec(files, capsys):
+    base = ["plan", str(files["parts"]), "--eps", "1e-3", "--planner", "optimal", "--leaf-rule"]
+    plans = {}
+    for rule in ("sigma-equivalent", "spec"):
+        code, out, err = run([*base, rule], capsys)
+        assert code == 0, err
+        plans[rule] = json.loads(out)
+    assert plans["spec"] == plans["sigma-equivalent"] and plans["spec"]["leaf_rule"] == "sigma-equivalent"
+    code, out, err = run([*base, "separable"], capsys)
+    assert code == 0 and json.loads(out)["leaf_rule"] == "separable"
+    code, out, err = run([*base, "bogus"], capsys)
+    assert code == 2 and out == "" and "'separable', 'sigma-equivalent'" in one_line(err)
+
+
+def test_validity_messages_do_not_say_spec(tmp_path, capsys):
+    f = tmp_path / "f.json"
+    f.write_text(json.dumps({"pieces": [{"start": 0, "end": 3.141592653589793, "l": -1, "alpha": 0}]}))
+    code, out, err = run(["validate", str(f)], capsys)
+    assert code == 2 and "amplitude l = -1" in one_line(err) and "spec" not in err

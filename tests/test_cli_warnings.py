@@ -6,6 +6,8 @@ stderr.
 """
 
 import json
+import subprocess
+import sys
 
 import pytest
 
@@ -96,3 +98,51 @@ def test_no_part_apart_warning_does_not_claim_the_parts_are_equivalent(two_parts
     assert code == 1 and json.loads(out)["correct"] is False  # what the warning announces
     code, out, _ = run(["plan", two_parts, "--eps", "0.01"], capsys)
     assert code == 0 and json.loads(out)["warnings"] == []  # and a smaller eps tells them apart
+
+
+# ---------------------------------------------------------------- a closed or full stderr (review of issue 9)
+
+
+def _shell(redirect: str, *argv: str):
+    cmd = ["sh", "-c", f'exec "$@" {redirect}', "sh", sys.executable, "-m", "shapediam", *argv]
+    return subprocess.run(cmd, stdout=subprocess.PIPE, text=True, timeout=120)
+
+
+@pytest.mark.parametrize("redirect", ["2>&-", "2>/dev/full"])
+def test_probe_warning_with_closed_or_full_stderr_keeps_the_json(two_parts, redirect):
+    # 2>&-: the warning landed in standard output (invalid JSON); 2>/dev/full: exit 1 and no output
+    r = _shell(redirect, "probe", two_parts, "--sigma", "5", "--eps", "0.001")
+    assert r.returncode == 0
+    recs = json.loads(r.stdout)  # nothing but the JSON
+    assert [len(rec["warnings"]) for rec in recs] == [1, 1]
+
+
+@pytest.mark.parametrize("redirect", ["2>&-", "2>/dev/full"])
+def test_plan_warning_with_closed_or_full_stderr_keeps_the_json(two_parts, redirect):
+    r = _shell(redirect, "plan", two_parts, "--eps", "0.5", "--planner", "suboptimal")
+    assert r.returncode == 0
+    assert "tells no part apart" in json.loads(r.stdout)["warnings"][0]
+
+
+class _FullStderr:
+    def write(self, text):
+        raise OSError(28, "No space left on device")
+
+    def flush(self):
+        raise OSError(28, "No space left on device")
+
+
+@pytest.mark.parametrize("stderr", [None, _FullStderr()], ids=["closed", "full"])
+def test_warn_progress_and_batch_lines_never_reach_stdout_nor_raise(monkeypatch, capsys, stderr):
+    from shapediam.budget import stderr_progress
+    from shapediam.cli._batch import failed_exit
+    from shapediam.cli._common import warn
+
+    capsys.readouterr()
+    monkeypatch.setattr(sys, "stderr", stderr)
+    rec = {}
+    warn(rec, "a  warning", "probe")
+    stderr_progress("probe: 1 of 2 parts done")
+    assert failed_exit("family", [{"name": "a", "error": "bad"}]) == 1
+    assert rec == {"warnings": ["a warning"]}
+    assert capsys.readouterr().out == ""
