@@ -37,7 +37,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .budget import Budget, as_budget
-from .checks import SMALLEST, flag, instance, integer, nonnegative, positive
+from .checks import flag, instance, integer, nonnegative, positive
 from .errors import InvalidInputError
 from .graph import PartLibrary
 from .plan import GraspNode, Leaf, Plan
@@ -360,6 +360,8 @@ def _largest_passing(ok, lo: float, hi: float, resolution: float, budget: Budget
         mid = (lo + hi) / 2
         if math.isinf(mid):  # lo + hi overflowed (both near 1e308); halving first is exact there
             mid = lo / 2 + hi / 2
+        if not lo < mid < hi:  # adjacent floats: a resolution below hi's spacing cannot be met
+            break
         if ok(mid):
             lo = mid
         else:
@@ -440,9 +442,8 @@ def noise_tolerance(parts, plan: Plan, rel: float = NOISE_RESOLUTION, time_limit
 
     eps = positive("the plan's eps", plan.eps)
     tiny = eps * rel
-    if not tiny >= SMALLEST:  # also the bisection's resolution: it must not underflow
-        raise InvalidInputError(f"rel * the plan's eps = {tiny:.6g} is too small to bisect with "
-                                f"(at least {SMALLEST:g})")
+    if not tiny > 0:  # also the bisection's resolution: it must not underflow to 0
+        raise InvalidInputError(f"rel * the plan's eps = {tiny!r} underflows: too small to bisect with")
     if not ok(tiny):
         return 0.0
     return _largest_passing(ok, tiny, lib.scale, rel * eps, bud, "noise tolerance (bisection step)")

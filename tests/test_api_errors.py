@@ -257,3 +257,58 @@ def test_sequence_limit_applies_to_generators_too():
     assert checks.sequence("s", (i for i in range(3)), max_len=3) == [0, 1, 2]
     with pytest.raises(InvalidTypeError):
         checks.sequence("s", list)  # the class list has __iter__, yet list(list) is a TypeError
+
+
+# -- issue 9, review: entry checks of io, plan, verify, family, minimal, planning ------------------
+def _plan():
+    from shapediam.planning import plan_parts
+
+    return plan_parts(PARTS, 0.05)
+
+
+def _segments():
+    from shapediam.segments import Segments
+
+    return Segments([[1, 0], [0, 1], [1, 1]])
+
+
+@pytest.mark.parametrize("call,kind,word", [
+    (lambda: __import__("shapediam").read_parts(5), InvalidTypeError, "path"),
+    (lambda: __import__("shapediam").read_parts(None), InvalidTypeError, "path"),
+    (lambda: __import__("shapediam").read_plan(None), InvalidTypeError, "path"),
+    (lambda: __import__("shapediam").write_plan(None, "unused.json"), InvalidTypeError, "path"),
+    (lambda: __import__("shapediam").write_plan(_plan(), "unused.json"), InvalidTypeError, "path"),  # swapped
+    (lambda: __import__("shapediam").write_plan("unused.json", None), InvalidTypeError, "plan"),
+    (lambda: _mod("verify").reading_branches(None, 1.0, 0.1), InvalidTypeError, "node"),
+    (lambda: _mod("family").is_family_member(TRI, None), InvalidTypeError, "d"),
+    (lambda: _mod("family").distinct_polygons(None), InvalidTypeError, "polys"),
+    (lambda: _mod("family").distinct_polygons([SQ, "x"]), InvalidTypeError, "polys[1]"),
+    (lambda: _mod("minimal").closing_signs(None), InvalidTypeError, "segments"),
+    (lambda: _mod("minimal").closing_signs(_segments(), all_solutions="yes"), InvalidTypeError, "all_solutions"),
+    (lambda: _mod("minimal").polygon_from_signs(_segments(), None), InvalidTypeError, "signs"),
+    (lambda: _mod("minimal").polygon_from_signs(_segments(), [1, "a", -1]), InvalidTypeError, "signs[1]"),
+    (lambda: _mod("verify").verify_plan(PARTS, _plan(), rotation_error=NAN), InvalidInputError, "rotation_error"),
+    (lambda: _mod("verify").verify_plan(PARTS, _plan(), rotation_error=-1), InvalidInputError, "rotation_error"),
+    (lambda: _mod("verify").verify_plan(PARTS, _plan(), max_failures=-1), InvalidInputError, "max_failures"),
+    (lambda: _mod("verify").verify_plan(PARTS, _plan(), max_failures=1.5), InvalidTypeError, "max_failures"),
+    (lambda: _mod("verify").verify_plan(PARTS, _plan(), tolerances="yes"), InvalidTypeError, "tolerances"),
+    (lambda: _mod("verify").rotation_tolerance(PARTS, _plan(), rel=NAN), InvalidInputError, "rel"),
+    (lambda: _mod("verify").rotation_tolerance(PARTS, _plan(), rel=0), InvalidInputError, "rel"),
+    (lambda: _mod("verify").noise_tolerance(PARTS, _plan(), rel=0), InvalidInputError, "rel"),
+    (lambda: _mod("planning").plan_parts(PARTS, 0.1, fallback="no"), InvalidTypeError, "fallback"),
+])
+def test_review_entry_checks(call, kind, word, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    with pytest.raises(kind) as info:
+        call()
+    assert str(info.value).startswith(word + " ") and "\n" not in str(info.value)
+    assert not (tmp_path / "unused.json").exists()
+
+
+def test_time_limit_has_a_message_about_seconds():
+    from shapediam.cli import _common
+
+    for text in ("1e308", "1e10"):
+        with pytest.raises(argparse.ArgumentTypeError, match="at most 1e9 seconds"):
+            _common.seconds_value(text)
+    assert _common.seconds_value("1e9") == 1e9 and _common.seconds_value("0.05") == 0.05

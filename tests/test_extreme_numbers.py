@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import math
+import warnings
 
 import numpy as np
 import pytest
@@ -174,3 +175,79 @@ def test_minimal_near_1e308_is_the_unit_answer_scaled():
     for q, u in zip(big.polygons, unit.polygons):
         assert np.all(np.isfinite(q.vertices))
         assert np.array_equal(q.vertices / s, u.vertices)  # powers of two: the scaling is exact
+
+
+# -- review: family sampling near 1e308, plan-then-verify at 1e+-300, --time-limit ---------------
+@pytest.mark.parametrize("method,n", [("rejection", 3), ("rejection", 5), ("hit-and-run", 5), ("auto", 11)])
+def test_family_sampling_near_largest_float(method, n):
+    # rng.uniform(lo, hi) overflowed in hi - lo for a triangle spanning 1e308 (an OverflowError
+    # traceback from `shapediam family`); hit-and-run's chord overflowed in (upper - a) / da.
+    ang = np.linspace(0, 2 * np.pi, n, endpoint=False) + 0.1 * np.arange(n) ** 1.3
+    P = Polygon(np.c_[np.cos(ang), np.sin(ang)] * 3.5e307)
+    if n == 3:
+        P = Polygon([[0, 0], [1e308, 0], [5e307, 1e308]])
+    d = diameter_function(P)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # no overflow on the way either
+        members = PolygonFamily.from_polygon(P).sample(3, seed=1, method=method)
+    assert all(is_family_member(Q, d) and np.all(np.isfinite(Q.vertices)) for Q in members)
+
+
+def test_family_command_near_largest_float(tmp_path, capsys):
+    f = _parts_file(tmp_path, [[0, 0], [1e308, 0], [5e307, 1e308]], "big")
+    code, out, err = run(["family", f, "-k", "2"], capsys)
+    assert code == 0, err
+    assert len(_finite_json(out)["parts"]) == 2
+
+
+def _three_parts(tmp_path, scale):
+    s = scale
+    parts = [{"name": "tri", "vertices": [[0, 0], [2 * s, 0], [s, 1.7 * s]]},
+             {"name": "sq", "vertices": [[0, 0], [s, 0], [s, s], [0, s]]},
+             {"name": "pent", "vertices": [[0, 0], [1.2 * s, 0], [1.6 * s, 0.9 * s], [0.6 * s, 1.5 * s],
+                                           [-0.3 * s, 0.8 * s]]}]
+    f = tmp_path / f"parts_{scale:g}.json"
+    f.write_text(json.dumps({"parts": parts}))
+    return str(f)
+
+
+def _plan_then_verify(tmp_path, capsys, scale, eps):
+    parts = _three_parts(tmp_path, scale)
+    plan = str(tmp_path / f"plan_{scale:g}.json")
+    code, _, err = run(["plan", parts, "--eps", repr(eps), "-o", plan, "-q"], capsys)
+    assert code == 0, err
+    code, out, err = run(["verify", parts, plan, "-q"], capsys)
+    assert code == 0, err  # was exit 2: the noise bisection probed eps = the part's size
+    return _finite_json(out)
+
+
+@pytest.mark.parametrize("scale,eps,unit_eps", [(1e300, 1e290, 1e-10), (3e307, 1e290, 1e290 / 3e307),
+                                                (1e-300, 1e-290, 1e10), (1e-308, 1e-290, 1e18)])
+def test_plan_then_verify_round_trips_at_extreme_scales(tmp_path, capsys, scale, eps, unit_eps):
+    # The same parts at unit size with eps scaled alike: the noise tolerance, relative to the
+    # part's size, is the unit one (up to the bisection's resolution, 1e-6 of eps).
+    rec = _plan_then_verify(tmp_path, capsys, scale, eps)
+    unit = _plan_then_verify(tmp_path, capsys, 1.0, unit_eps)
+    assert rec["correct"] and unit["correct"] and rec["max_grasps"] == unit["max_grasps"]
+    assert rec["rotation_tolerance"] == unit["rotation_tolerance"]
+    assert math.isclose(rec["noise_tolerance"] / scale, unit["noise_tolerance"], rel_tol=0, abs_tol=2e-6 * unit_eps)
+
+
+def test_noise_bisection_stops_below_float_spacing():
+    # A resolution (rel * eps) below the spacing of floats near the answer used to loop forever.
+    from shapediam.io import Part
+    from shapediam.planning import plan_parts
+    from shapediam.verify import noise_tolerance
+
+    parts = [Part("sq", Polygon([[0, 0], [1, 0], [1, 1], [0, 1]])),
+             Part("tri", Polygon([[0, 0], [2, 0], [1, 1.7]]))]
+    plan = plan_parts(parts, 1e-12)
+    tol = noise_tolerance(parts, plan, rel=1e-12)
+    assert 1e-12 <= tol <= plan_parts(parts, 1e-12).eps + 10  # finite, and it returned
+
+
+def test_huge_time_limit_is_refused_in_seconds(tmp_path, capsys):
+    f = _parts_file(tmp_path, PENT)
+    code, out, err = run(["plan", f, "--eps", "0.1", "--time-limit", "1e308"], capsys)
+    assert code == 2 and out == ""
+    assert "at most 1e9 seconds" in err and "tolerance" not in err and err.count("\n") == 1
