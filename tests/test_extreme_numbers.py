@@ -225,12 +225,14 @@ def _plan_then_verify(tmp_path, capsys, scale, eps):
                                                 (1e-300, 1e-290, 1e10), (1e-308, 1e-290, 1e18)])
 def test_plan_then_verify_round_trips_at_extreme_scales(tmp_path, capsys, scale, eps, unit_eps):
     # The same parts at unit size with eps scaled alike: the noise tolerance, relative to the
-    # part's size, is the unit one (up to the bisection's resolution, 1e-6 of eps).
+    # part's size, is the unit one up to the bisection's resolution (1e-6 of eps) and the rounding
+    # of the scaled coordinates (1.7 * s is not 1.7 times s exactly: 1e-12 relative covers it).
     rec = _plan_then_verify(tmp_path, capsys, scale, eps)
     unit = _plan_then_verify(tmp_path, capsys, 1.0, unit_eps)
     assert rec["correct"] and unit["correct"] and rec["max_grasps"] == unit["max_grasps"]
     assert rec["rotation_tolerance"] == unit["rotation_tolerance"]
-    assert math.isclose(rec["noise_tolerance"] / scale, unit["noise_tolerance"], rel_tol=0, abs_tol=2e-6 * unit_eps)
+    assert math.isclose(rec["noise_tolerance"] / scale, unit["noise_tolerance"], rel_tol=1e-12,
+                        abs_tol=2e-6 * unit_eps)
 
 
 def test_noise_bisection_stops_below_float_spacing():
@@ -243,7 +245,7 @@ def test_noise_bisection_stops_below_float_spacing():
              Part("tri", Polygon([[0, 0], [2, 0], [1, 1.7]]))]
     plan = plan_parts(parts, 1e-12)
     tol = noise_tolerance(parts, plan, rel=1e-12)
-    assert 1e-12 <= tol <= plan_parts(parts, 1e-12).eps + 10  # finite, and it returned
+    assert math.isclose(tol, noise_tolerance(parts, plan), rel_tol=1e-6)  # the default resolution's answer
 
 
 def test_huge_time_limit_is_refused_in_seconds(tmp_path, capsys):
