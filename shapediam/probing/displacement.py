@@ -276,14 +276,16 @@ def farthest_point(rows, bound: float, method: str = "dual") -> Farthest:
 
 def _farthest_bounded(rows: np.ndarray, bound: float, method: str) -> Farthest:
     """:func:`farthest_point` once the rows are known to have rank 3."""
-    if bound != 1.0:
-        # S scales linearly with the bound: solve for bound 1 (qhull's and the dual's numbers of
-        # size ~1 whatever eps is) and scale the farthest point back.
-        f = _farthest_bounded(rows, 1.0, method)
-        gamma = f.gamma * bound
+    if not 2.0 ** -400 <= bound <= 2.0 ** 400:
+        # S scales linearly with the bound. Far from 1, qhull's and the dual's numbers would under- or
+        # overflow: solve at the bound divided by its power of two (exact, in [1, 2)) and scale the
+        # farthest point back. Ordinary bounds are solved as they are, so their results keep every bit.
+        unit = math.ldexp(1.0, math.frexp(bound)[1] - 1)
+        f = _farthest_bounded(rows, bound / unit, method)
+        gamma = f.gamma * unit
         if not math.isfinite(gamma):
-            raise InvalidInputError(f"Gamma(S) = {f.gamma:.6g} * {bound:.6g} is larger than the largest float")
-        return Farthest(gamma, None if f.point is None else _readonly(f.point * bound), None, 3)
+            raise InvalidInputError(f"Gamma(S) = {f.gamma:.6g} * {unit:.6g} is larger than the largest float")
+        return Farthest(gamma, None if f.point is None else _readonly(f.point * unit), None, 3)
     if method == "brute":
         return farthest_point_bruteforce(rows, bound)
     from scipy.spatial import ConvexHull, HalfspaceIntersection, QhullError
@@ -291,9 +293,9 @@ def _farthest_bounded(rows: np.ndarray, bound: float, method: str) -> Farthest:
     try:
         if method == "dual":
             if len(rows) >= DUAL_SUBSET_MIN_ROWS:
-                f = _farthest_dual_subset(rows)
+                f = _farthest_dual_subset(rows)  # solved for bound 1
                 if f is not None:
-                    return f
+                    return f if bound == 1.0 else Farthest(f.gamma * bound, _readonly(f.point * bound), None, 3)
             pts = np.vstack([rows, -rows]) / bound
             hull = ConvexHull(pts)
             off = -hull.equations[:, 3]
