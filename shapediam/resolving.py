@@ -29,12 +29,12 @@ of pairs, ``|Gamma_u| |Gamma_v|`` (the paper's trivial bound).
 from __future__ import annotations
 
 import math
-from collections import deque
 
 import numpy as np
 
 from .errors import InvalidInputError
 from .graph import PartLibrary
+from .sigma_pairs import backward_depths
 from .tolerance import ANGLE_TOL
 
 __all__ = ["pair_cells", "resolving_set_c", "separation_depth", "separation_depths", "r2_cost",
@@ -121,18 +121,7 @@ def separation_depths(lib: PartLibrary, threshold: float, pairs=None) -> dict:
         if not lib.resolving_set(p[0], p[1], threshold).is_empty:
             depth[p] = 1
         stack.extend(q for q in succ[p] if q not in seen)
-    pred: dict = {}
-    for p, nxt in succ.items():
-        for q in nxt:
-            pred.setdefault(q, set()).add(p)
-    frontier = deque(depth)
-    while frontier:
-        q = frontier.popleft()
-        for p in pred.get(q, ()):
-            if p not in depth:
-                depth[p] = depth[q] + 1
-                frontier.append(p)
-    return depth
+    return backward_depths(succ, depth)
 
 
 def separation_depth(lib: PartLibrary, u: int, v: int, threshold: float) -> int | None:

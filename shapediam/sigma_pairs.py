@@ -58,6 +58,7 @@ from .errors import DegenerateGeometryError, GeometryError, InvalidInputError
 
 __all__ = [
     "ExactSensor",
+    "backward_depths",
     "exact_sensor",
     "pythagorean_direction",
     "zonogon_vertices",
@@ -373,6 +374,18 @@ def exact_separation_depths(A: ExactSensor, B: ExactSensor, max_depth: int | Non
             if any(A.values[a] != B.values[b] for _, a, b in cells):
                 depth[(i, j)] = 1
             succ[(i, j)] = {(a, b) for _, a, b in cells}
+    return backward_depths(succ, depth, limit)
+
+
+def backward_depths(succ: dict, depth: dict, limit: int | None = None) -> dict:
+    """Breadth-first search backwards from the pairs already in ``depth``.
+
+    ``succ[p]`` is the set of pairs one grasp can move ``p`` to; a pair that
+    can reach a pair of depth ``c`` gets depth ``c + 1`` (the least such).
+    ``depth`` is completed in place and returned; ``limit`` caps the depths
+    searched from (None: no cap). Used by both the exact and the float
+    separation depths.
+    """
     pred: dict = {}
     for p, nxt in succ.items():
         for q in nxt:
@@ -380,7 +393,7 @@ def exact_separation_depths(A: ExactSensor, B: ExactSensor, max_depth: int | Non
     frontier = deque(depth)
     while frontier:
         q = frontier.popleft()
-        if depth[q] >= limit:
+        if limit is not None and depth[q] >= limit:
             continue
         for p in pred.get(q, ()):
             if p not in depth:
