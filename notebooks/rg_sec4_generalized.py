@@ -325,3 +325,76 @@ save_json({"plan": fplan.to_json(), "verified": frep.correct, "failures": frep.n
            "max_grasps": frep.max_grasps, "mean_grasps": frep.mean_grasps,
            "rotation_tolerance": frep.rotation_tolerance, "noise_tolerance": frep.noise_tolerance,
            "simulated_rate": fmc["rate"], "simulated_trials": fmc["trials"], "random": mech}, "rg_sec4_plan")
+
+# %% [markdown]
+# ## A plan for a part with a partial plateau
+#
+# A circular sector's diameter function is flat while the apex faces the arc
+# (both jaws on arcs about one centre): squeezed there it does not turn, so
+# after a grasp its orientation is known only up to an interval. The planners
+# then search over sets of *atoms* (part, orientation interval)
+# (`shapediam.recognition.planning.plateaus`); here the optimal one for a 50°
+# sector, a unit square and a filleted triangle, checked by the exact
+# verifier (orientation sets, `shapediam.recognition.intervals`) and by the
+# brute-force squeeze simulator from random orientations.
+
+# %%
+from shapediam.geometry import GeneralizedPolygon
+from shapediam.recognition.arc_squeeze import execute_plan
+
+_th = math.radians(50)
+plateau_parts = [Part("sector", GeneralizedPolygon([[0, 0], [1, 0], [math.cos(_th), math.sin(_th)]],
+                                                  [0, math.tan(_th / 4), 0])),
+                 Part("square", Polygon([[0, 0], [1, 0], [1, 1], [0, 1]])),
+                 Part("triangle", filleted_polygon([[0, 0], [1.2, 0], [0.4, 1.0]], 0.1))]
+splan = plan_parts(plateau_parts, 0.01, "optimal")
+srep = verify_plan(plateau_parts, splan)
+srng = np.random.default_rng(41)
+sruns = 20 if fast_mode() else 100
+shits = 0
+for part in plateau_parts:
+    g = part.polygon if isinstance(part.polygon, GeneralizedPolygon) else \
+        GeneralizedPolygon(part.polygon.vertices, np.zeros(len(part.polygon.vertices)))
+    for _ in range(sruns):
+        shits += execute_plan(g, splan, rng=srng)[0] == (part.name,)
+srate = shits / (sruns * len(plateau_parts))
+print("plan length", splan.length, "verified", srep.correct, "mean grasps", srep.mean_grasps, "simulated", srate)
+
+stree = plan_tree_layout(splan.root)
+s_leaves = sum(isinstance(nd, Leaf) for nd, *_ in stree)
+scol = {"sector": COLORS[0], "square": COLORS[2], "triangle": COLORS[4]}
+fig, (axp, ax) = figure(1, 2, figsize=(11, 4.6), gridspec_kw={"width_ratios": [1, 2.6]})
+for i, part in enumerate(plateau_parts):
+    g = part.polygon
+    b = g.boundary_points(32) if isinstance(g, GeneralizedPolygon) else g.vertices
+    b = np.vstack([b, b[:1]]) - np.asarray(g.vertices).mean(axis=0)
+    axp.fill(b[:, 0], b[:, 1] - 1.6 * i, color=scol[part.name], alpha=0.45, ec="k", lw=1.1)
+    stab = transfer_function(g).stable() if isinstance(g, GeneralizedPolygon) else None
+    note = (f"plateau d = 1 on\n[{math.degrees(stab['plateaus'][0][0]):.0f}°, "
+            f"{math.degrees(stab['plateaus'][0][1]):.0f}°]") if stab is not None and len(stab["plateaus"]) else ""
+    axp.text(0.9, -1.6 * i, f"{part.name}\n{note}", fontsize=7, va="center")
+axp.set_aspect("equal")
+axp.set_xlim(-0.9, 2.2)
+axp.set_ylim(-4.0, 0.9)
+axp.set_axis_off()
+axp.set_title("a sector (partial plateau) and two parts")
+for nd, x, depth, kids in stree:
+    y = -depth
+    for dd, kx in kids:
+        ax.plot([x, kx], [y, y - 1], color="0.4", lw=1)
+        ax.text((x + kx) / 2, y - 0.55, f"{dd:.3f}", ha="center", va="center", fontsize=7, rotation=90,
+                bbox=dict(fc="white", ec="none", pad=0.3))
+    if isinstance(nd, Leaf):
+        ax.plot([x], [y], "o", color=scol[nd.parts[0]], ms=8)
+        ax.text(x, y - 0.12, "\n".join(nd.parts), ha="center", va="top", fontsize=9, weight="bold",
+                color=scol[nd.parts[0]])
+    else:
+        ax.plot([x], [y], "s", color="k", ms=8)
+        label = "first grasp" if depth == 0 else f"rotate {math.degrees(nd.grasp):.2f}°, grasp"
+        ax.text(x + 0.1, y + 0.1, label, ha="left", va="bottom", fontsize=8)
+ax.set_xlim(-0.6, s_leaves - 0.4)
+ax.set_ylim(-splan.length - 0.8, 0.6)
+ax.set_axis_off()
+ax.set_title(f"plan over orientation sets (eps = 0.01): {splan.length} grasps at most; "
+             f"verified: {srep.correct}; simulated: {srate:.0%}", fontsize=9)
+save_figure(fig, "rg_sec4_plateau_plan")

@@ -24,7 +24,8 @@ and maximum width only, no diameter function), shapely's
 ``minimum_width`` (GEOS's minimum diameter; its ``oriented_envelope`` is the
 minimum-*area* rectangle, a different quantity) on the ordered polygon and
 on the shuffled points, and ``scipy.spatial.ConvexHull`` (qhull) on the
-shuffled points. Log-log plots: ``figures/bench_diameter.png`` (ordered
+shuffled points and on n points uniform in a disk (general position, most of
+them interior: the hull a point cloud usually has). Log-log plots: ``figures/bench_diameter.png`` (ordered
 vertices) and ``figures/bench_diameter_hull.png`` (unordered points).
 
 ``python -m paper_repro.bench_diameter [--quick] [--sizes 100,1000,...] [--out DIR]``.
@@ -102,6 +103,32 @@ def sampled_method(P: Polygon, angles: np.ndarray):
     return w
 
 
+def disk_points(n: int, seed: int) -> np.ndarray:
+    """``(n, 2)`` points uniform in the unit disk: most are interior, the hull has O(n^(1/3)) vertices."""
+    rng = np.random.default_rng(seed)
+    r, t = np.sqrt(rng.random(n)), rng.uniform(0, 2 * math.pi, n)
+    return np.column_stack([r * np.cos(t), r * np.sin(t)])
+
+
+def interleaved(fns, repeat: int):
+    """Best wall time of each of ``fns`` over ``repeat`` rounds, the calls alternating.
+
+    On a shared machine the load drifts between one method's repeats and the
+    next's; alternating the calls lets every method see the same load, so the
+    ratio of the best times is what one run can say. Returns the best times
+    and each function's last result.
+    """
+    import time
+
+    best, out = [math.inf] * len(fns), [None] * len(fns)
+    for _ in range(max(1, repeat)):
+        for k, fn in enumerate(fns):
+            t0 = time.perf_counter()
+            out[k] = fn()
+            best[k] = min(best[k], time.perf_counter() - t0)
+    return best, out
+
+
 def _cyc(a, b):
     diff = abs(a - b) % math.pi
     return min(diff, math.pi - diff)
@@ -120,17 +147,24 @@ def main(quick: bool = False, sizes=None) -> dict:
         rep = 5 if n <= 10**4 else (2 if n <= 10**5 else 1)
         t_poly, P = best_time(Polygon, pts, repeat=rep)
         shuffled = pts[np.random.default_rng(i).permutation(n)]
-        t_poly_shuffled, P2 = best_time(Polygon, shuffled, repeat=rep)
+        # The issue-10 ratios (package against its peer) come from alternating calls, many at small n.
+        pair_rep = 30 if n <= 10**4 else (7 if n <= 10**5 else 3)
+        (t_poly_shuffled, t_qhull), (P2, hull) = interleaved([lambda: Polygon(shuffled), lambda: ConvexHull(shuffled)],
+                                                             repeat=rep)
         assert P.n == n and not P.hull_used and P2.n == n and np.array_equal(P2.vertices, P.vertices)
         t_exact, (d, dmin, _) = best_time(exact_method, P, repeat=max(rep, 3))
         t_samp, w = best_time(sampled_method, P, angles, repeat=1 if n >= 10**5 else 3)
         # peers on the same points
-        t_pd, _ = best_time(lambda: diameter_function(Polygon(pts)), repeat=max(rep, 3))
-        t_np, (np_min, np_max) = best_time(calipers_numpy, P.vertices, repeat=max(rep, 3))
+        (t_pd, t_np), (_, (np_min, np_max)) = interleaved([lambda: diameter_function(Polygon(pts)),
+                                                           lambda: calipers_numpy(P.vertices)], repeat=pair_rep)
         t_shp, shp_min = best_time(lambda: shapely_min_width(shapely.Polygon(pts)), repeat=rep)
         t_shp_pts, shp_min_pts = best_time(lambda: shapely_min_width(shapely.MultiPoint(shuffled)), repeat=rep)
-        t_qhull, hull = best_time(ConvexHull, shuffled, repeat=rep)
         assert len(hull.vertices) == n
+        # Points in general position, most of them interior (the hull's star-peel path).
+        disk = disk_points(n, seed=300 + i)
+        (t_poly_disk, t_qhull_disk), (P3, hull3) = interleaved([lambda: Polygon(disk), lambda: ConvexHull(disk)],
+                                                               repeat=pair_rep)
+        assert P3.hull_used and P3.n == len(hull3.vertices)
         # Error of the sampled approach against the exact function.
         phi_star = float(d.minima[int(np.argmin(d.minima_values))])
         j = int(np.argmin(w))
@@ -166,6 +200,10 @@ def main(quick: bool = False, sizes=None) -> dict:
             "shapely_points_min_width_rel_err": abs(shp_min_pts - dmin) / dmin,
             "t_scipy_convexhull_s": t_qhull,
             "polygon_shuffled/qhull": t_poly_shuffled / t_qhull,
+            "disk_hull_vertices": P3.n,
+            "t_polygon_disk_s": t_poly_disk,
+            "t_scipy_convexhull_disk_s": t_qhull_disk,
+            "polygon_disk/qhull": t_poly_disk / t_qhull_disk,
         })
         print(f"[bench_diameter] n={n}: exact {t_exact:.4g}s, sampled {t_samp:.4g}s, ratio {t_samp / t_exact:.1f}, "
               f"min-width err {rows[-1]['min_width_rel_err']:.2e}, argmin err {rows[-1]['argmin_err_rad']:.2e} rad, "
@@ -189,6 +227,17 @@ def main(quick: bool = False, sizes=None) -> dict:
         "max_samples_vs_exact_rel": max(r["samples_vs_exact_max_rel"] for r in rows),
         "max_polygon+diameter_function_over_numpy": max(r["polygon+diameter_function/numpy"] for r in rows),
         "max_polygon_shuffled_over_qhull": max(r["polygon_shuffled/qhull"] for r in rows),
+        # Issue 10's targets: within 2x of the numpy loop for n >= 1e3, within 1.5x of qhull for n >= 1e5.
+        "max_polygon+diameter_function_over_numpy_n>=1e3":
+            max((r["polygon+diameter_function/numpy"] for r in rows if r["n"] >= 10**3), default=float("nan")),
+        "max_polygon_shuffled_over_qhull_n>=1e5":
+            max((r["polygon_shuffled/qhull"] for r in rows if r["n"] >= 10**5), default=float("nan")),
+        "max_polygon_disk_over_qhull_n>=1e5":
+            max((r["polygon_disk/qhull"] for r in rows if r["n"] >= 10**5), default=float("nan")),
+        "target_within_2x_of_numpy_met": all(r["polygon+diameter_function/numpy"] <= 2 for r in rows
+                                             if r["n"] >= 10**3),
+        "target_hull_within_1.5x_of_qhull_met": all(max(r["polygon_shuffled/qhull"], r["polygon_disk/qhull"]) <= 1.5
+                                                    for r in rows if r["n"] >= 10**5),
         "max_numpy_min_width_rel_err": max(r["numpy_min_width_rel_err"] for r in rows),
         "max_shapely_min_width_rel_err": max(r["shapely_min_width_rel_err"] for r in rows),
     }
@@ -204,12 +253,18 @@ def main(quick: bool = False, sizes=None) -> dict:
         "scipy.spatial.ConvexHull": (ns, [r["t_scipy_convexhull_s"] for r in rows]),
         "shapely minimum_width (MultiPoint)": (ns, [r["t_shapely_min_width_points_s"] for r in rows]),
         "shapediam Polygon (ordered)": (ns, [r["t_polygon_ordered_s"] for r in rows]),
+        "shapediam Polygon (uniform in a disk)": (ns, [r["t_polygon_disk_s"] for r in rows]),
+        "scipy.spatial.ConvexHull (uniform in a disk)": (ns, [r["t_scipy_convexhull_disk_s"] for r in rows]),
     }, "points n", "Convex hull of unordered points")
     notes = __doc__.split("``python -m")[0].strip() + (
         "\n\nPeers: numpy calipers = `calipers_numpy` (min and max width only); shapely = "
         "`shapely.minimum_width(geometry).length` on `shapely.Polygon(vertices)` and on "
         "`shapely.MultiPoint(shuffled)`; "
-        "qhull = `scipy.spatial.ConvexHull(shuffled)`. *_rel_err against the exact minimum / maximum width."
+        "qhull = `scipy.spatial.ConvexHull(shuffled)`, and on n points uniform in the unit disk (`*_disk_*`: "
+        "general position, most points interior). *_rel_err against the exact minimum / maximum width. "
+        "The issue-10 ratios `polygon+diameter_function/numpy`, `polygon_shuffled/qhull` and `polygon_disk/qhull` "
+        "take the best of alternating calls (30 rounds up to n = 10^4, 7 at 10^5, 3 at 10^6; the hulls: as many "
+        "as the Polygon rows), so that both sides see the same load."
         "\n\nTimes are best-of-k wall seconds on a shared 2-core machine; compare the in-process ratio. "
         "`t_exact_s` excludes building the Polygon (the hull), which is timed separately. "
         "`samples_vs_exact_max_rel` checks that both methods compute the same function at the sampled angles.")

@@ -302,6 +302,43 @@ def merge_density_one() -> dict:
     return summary
 
 
+TARGETS_NOTE = """Issue 10's targets (summary `target_*`): small integers, the default `auto` within 2x of the bitset
+DP's time plus process start-up (`python_startup_seconds`: best of 3 runs of `python -c pass`, the least a
+separate DP script pays), and without the start-up from the size given; numbers near 2^40, `auto` within 1.2x of
+Horowitz-Sahni (worst of yes/no, density-1 rows); n = 60 decided at density about 1."""
+
+
+def python_startup(repeat: int = 3) -> float:
+    """Best wall time of ``python -c pass`` with this interpreter (seconds)."""
+    import subprocess
+
+    best = math.inf
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        subprocess.run([sys.executable, "-c", "pass"], check=True)
+        best = min(best, time.perf_counter() - t0)
+    return best
+
+
+def issue10_targets(rows, summary, t) -> dict:
+    """Issue 10's rows for ``minimal``: the summary entries, from the rows (``t``: worst of yes/no seconds)."""
+    out = {"python_startup_seconds": python_startup()}
+    ns = sorted({r["n"] for r in rows if r["family"] == "small"})
+    pairs = [(n, t("small", "auto", n), t("small", "bitset_dp", n)) for n in ns]
+    pairs = [(n, a, d) for n, a, d in pairs if a and d]
+    if pairs:
+        out["small_auto_over_bitset_dp_max"] = max(a / d for _, a, d in pairs)
+        out["small_auto_minus_bitset_dp_max_seconds"] = max(a - d for _, a, d in pairs)
+        out["target_small_within_2x_of_dp_plus_startup_met"] = all(
+            a <= 2 * d + out["python_startup_seconds"] for _, a, d in pairs)
+        within = [n for n, a, d in pairs if all(a2 <= 2 * d2 for n2, a2, d2 in pairs if n2 >= n)]
+        out["small_auto_within_2x_of_dp_without_startup_from_n"] = min(within) if within else None
+    r40 = summary.get("density1_n40_auto_over_horowitz_sahni")
+    out["target_n40_within_1.2x_of_horowitz_sahni_met"] = None if r40 is None else r40 <= 1.2
+    out["target_n60_density_one_decided_met"] = summary.get("density1_n60_decided_yes_and_no")
+    return out
+
+
 def main(quick: bool = False, sizes=None) -> dict:
     if sizes is None:
         sizes = [10, 20] if quick else [10, 20, 30, 40, 60]
@@ -425,7 +462,8 @@ cardinality and binary search; not run beyond 2^24 sums per half). Family `small
         rows += d_rows
         summary.update(d_summary)
         summary["all_answers_correct"] = all(r["correct"] for r in rows if r["status"] == "decided")
-    write_results("bench_minimal", rows, summary, notes + "\n" + DENSITY_ONE_NOTE)
+    summary.update(issue10_targets(rows, summary, t))
+    write_results("bench_minimal", rows, summary, notes + "\n" + DENSITY_ONE_NOTE + "\n" + TARGETS_NOTE)
     return summary
 
 

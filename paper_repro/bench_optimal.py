@@ -16,6 +16,11 @@ stable diameters at threshold 2 eps), in one process:
   against q (2^q growth has slope 1);
 * the other printed planner, SUBOPTIMAL as printed (3.5.1, ``variant="paper"``):
   its time, plan length and whether the verifier accepts its plan;
+* the optimal planner against its own code before issue 10
+  (:mod:`paper_repro.baselines.optimal`, capped at ``BASE_CAP`` seconds) for
+  q = 48, 56, 64: both in this process, back to back on the same instance,
+  their time ratio (``ratio_at_least`` when the baseline hit its cap) and
+  whether the two plans are identical;
 * the optimal planner's peak memory (peak resident size of a forked child
   that runs the search, less its size before) against the
   hypothesis sets its search keeps, and the log-log slope of one against
@@ -40,19 +45,23 @@ import time
 
 import numpy as np
 
+from paper_repro.baselines import optimal as baseline_optimal
 from paper_repro.benchlib import bench_cli, best_time, loglog_slope, plot_loglog, write_results
 from shapediam.recognition.bayes import random_grasping
 from shapediam.recognition.graph import StableDiameterGraph
 from shapediam.recognition.planning.exhaustive import exhaustive_length
 from shapediam.recognition.planning.hypotheses import HypothesisSpace, coinciding_parts
 from shapediam.geometry.polygon import Polygon
-from shapediam.recognition.planning.opt_grasp import opt_grasp
+from shapediam.recognition.planning.opt_grasp import MAX_CLIQUE as OPT_GRASP_MAX_Q, opt_grasp
 from shapediam.recognition.planning.optimal import PlanningTimeout
 from shapediam.recognition.planning.optimal import plan as optimal_plan
 from shapediam.recognition.planning.suboptimal import suboptimal
+from shapediam.errors import TimeLimitError
 from shapediam.recognition.verify import verify_plan
 
 EPS = 0.02
+BASE_CAP = 120.0  # seconds for the pre-issue-10 planner
+BASE_QS = (48, 56, 64)  # clique sizes it is timed at
 
 
 def clique_set(q: int, eps: float = EPS, max_tries: int = 400):
@@ -134,6 +143,24 @@ def _optimal_run(parts, eps, cap):
     return p, solver[0].states
 
 
+def baseline_row(parts, cap: float) -> dict:
+    """The package and the pre-issue-10 planner, back to back in this process, on one instance."""
+    t_new, p_new = best_time(lambda: optimal_plan(parts, EPS, space=HypothesisSpace(parts, EPS)), repeat=1)
+    t0 = time.perf_counter()
+    try:
+        p_old = baseline_optimal.plan(parts, EPS, space=baseline_optimal.HypothesisSpace(parts, EPS), time_limit=cap)
+    except TimeLimitError:
+        p_old = None
+    t_old = time.perf_counter() - t0
+    out = {"t_optimal_inproc": t_new}
+    if p_old is None:
+        out.update({"t_baseline": f">{cap:g}", "ratio_baseline/opt_at_least": cap / t_new})
+    else:
+        out.update({"t_baseline": t_old, "ratio_baseline/opt": t_old / t_new,
+                    "baseline_same_plan": p_old.to_json() == p_new.to_json()})
+    return out
+
+
 def regular_polygon(n: int, r: float = 1.0) -> Polygon:
     a = 2 * math.pi * np.arange(n) / n
     return Polygon(np.column_stack([r * np.cos(a), r * np.sin(a)]))
@@ -202,7 +229,11 @@ def main(quick: bool = False, sizes=None):
         row["states_kept"] = states
         row["mem_optimal_MiB"] = mem / 2**20
         opt_alive = t_opt < cap
+        if q in BASE_QS and not quick:
+            row.update(baseline_row(parts, BASE_CAP))
         # printed DP
+        if dp_alive and q > OPT_GRASP_MAX_Q:
+            dp_alive = False  # the printed DP refuses up front: its 2^q sub-clique table is out of reach
         if dp_alive:
             r, t_dp = timed(lambda: opt_grasp(parts, EPS, factor=2.0, time_limit=cap), cap)
             if r is None:
@@ -266,6 +297,12 @@ def main(quick: bool = False, sizes=None):
         "t_optimal_q20": by_q.get(20, {}).get("t_optimal"),
         "t_optimal_q64": by_q.get(64, {}).get("t_optimal"),
         "t_optimal_q96": by_q.get(96, {}).get("t_optimal"),
+        "baseline": "paper_repro/baselines/optimal.py (the planner at c2f1852, before issue 10)",
+        "baseline_cap_seconds": BASE_CAP,
+        **{f"ratio_baseline/opt_q{q}" + ("_at_least" if "ratio_baseline/opt_at_least" in by_q.get(q, {}) else ""):
+           by_q.get(q, {}).get("ratio_baseline/opt", by_q.get(q, {}).get("ratio_baseline/opt_at_least"))
+           for q in BASE_QS},
+        "baseline_plans_identical": all(r["baseline_same_plan"] for r in rows if "baseline_same_plan" in r),
         "memory_loglog_slope_vs_states": mem_slope,
         "memory_rows_in_slope": len(big),
         "ratio_dp/opt_q16": by_q.get(16, {}).get("ratio_dp/opt"),
@@ -285,18 +322,27 @@ def main(quick: bool = False, sizes=None):
     plot_loglog("bench_optimal", {"optimal planner": series("t_optimal"),
                                   "printed OPT_GRASP (3.5.2)": series("t_printed_dp"),
                                   "exhaustive search": series("t_exhaustive"),
-                                  "printed SUBOPTIMAL (3.5.1)": series("t_printed_suboptimal")},
+                                  "printed SUBOPTIMAL (3.5.1)": series("t_printed_suboptimal"),
+                                  "optimal before issue 10": series("t_baseline")},
                 "largest clique q", f"Planners on q-cliques, eps = {EPS} (cap {cap:g} s)")
     t20 = summary["t_optimal_q20"]
     r16 = summary["ratio_dp/opt_q16"]
     summary["target_q20_under_10s"] = None if t20 is None else bool(t20 < 10)
     summary["target_10x_at_q16"] = None if r16 is None else bool(r16 >= 10)
+    r64 = by_q.get(64, {})
+    r64 = r64.get("ratio_baseline/opt", r64.get("ratio_baseline/opt_at_least"))
+    summary["target_5x_at_q64"] = None if r64 is None else bool(r64 >= 5)
+    t96 = summary["t_optimal_q96"]
+    summary["target_q96_within_60s"] = bool(isinstance(t96, float) and t96 < 60)
     notes = (f"Random parts with coinciding smallest stable diameters, eps = {EPS}; q = largest clique at "
              f"threshold 2 eps. Times in seconds (wall, one process, cap {cap:g} s; '>cap' = not finished). "
              "len_* are plan lengths (grasps, first included); *_verified = accepted by shapediam.recognition.verify. "
              "info_bound = ceil(log_b k), pair_bound = 1 + the hardest pair's separation depth (lower bounds). "
              "random_* = random grasping with a Bayesian estimator, Gaussian noise sigma = eps/3, stop at 99% posterior. "
-             "*_printed_suboptimal = SUBOPTIMAL as printed (variant paper), its plan checked by the same verifier.")
+             "*_printed_suboptimal = SUBOPTIMAL as printed (variant paper), its plan checked by the same verifier. "
+             f"t_baseline = the optimal planner before issue 10 (paper_repro/baselines/optimal.py, cap {BASE_CAP:g} s), "
+             "run right after the package's planner (t_optimal_inproc) in this process on the same instance; "
+             "ratio_baseline/opt_at_least when it hit its cap; baseline_same_plan = the two plans' JSON are equal.")
     summary["many_vertex"] = gons
     summary["many_vertex_max_seconds"] = max((r["t_optimal"] for r in gons if isinstance(r["t_optimal"], float)),
                                              default=None)

@@ -15,8 +15,8 @@ optimisation) in one process:
   SUBOPTIMAL and verified as ``shapediam verify`` does (with the rotation
   and noise tolerance bisections).
 
-For each: the planning time of both, whether the two plans are identical
-(their JSON), the verification time of both (``tolerances=True``) and whether
+For each: the planning time of both (wall and CPU), whether the two plans are identical
+(their JSON, compared through :func:`plan_fingerprint`), the verification time of both (``tolerances=True``) and whether
 the two reports are identical; ratios baseline / package and log-log slopes of
 time against the number of stable orientations n. A baseline call past
 ``CAP`` seconds is stopped (its own time limit) and its ratio is then a lower
@@ -30,6 +30,7 @@ Run: ``.venv/bin/python -m paper_repro.bench_planners [--quick] [--sizes 8,16,24
 
 from __future__ import annotations
 
+import hashlib
 import json
 import time
 
@@ -42,6 +43,7 @@ from paper_repro.bench_graph import random_library
 from paper_repro.benchlib import bench_cli, loglog_slope, plot_loglog, write_results
 from shapediam.errors import TimeLimitError
 from shapediam.recognition.graph import PartLibrary
+from shapediam.recognition.plan import GraspNode
 from shapediam.recognition.planning.hypotheses import random_polygon
 from shapediam.recognition.planning.suboptimal import suboptimal
 from shapediam.recognition.verify import verify_plan
@@ -59,30 +61,65 @@ def issue9_parts(count: int = 30, seed: int = 0):
 
 
 def _timed(fn, *args, **kwargs):
-    t0 = time.perf_counter()
+    """``(wall seconds, this process's CPU seconds, result or None when stopped)``."""
+    t0, c0 = time.perf_counter(), time.process_time()
     try:
         out = fn(*args, **kwargs)
     except TimeLimitError:
         out = None
-    return time.perf_counter() - t0, out
+    return time.perf_counter() - t0, time.process_time() - c0, out
 
 
 def _same(a, b) -> bool:
     return json.dumps(a, sort_keys=True) == json.dumps(b, sort_keys=True)
 
 
+def plan_fingerprint(plan) -> str:
+    """SHA-256 of a plan's JSON as a Merkle tree: equal exactly when the JSON files are equal.
+
+    SUBOPTIMAL builds each subtree of equal hypotheses once and shares it, so
+    from 24 parts on the written JSON (every path spelled out) runs to
+    gigabytes; each node here is hashed once, its children by their hashes.
+    The rest of the file (eps, parts, extras, the length) is hashed as JSON.
+    """
+    memo: dict[int, tuple[str, int]] = {}
+
+    def walk(node) -> tuple[str, int]:  # (hash, depth)
+        got = memo.get(id(node))
+        if got is None:
+            if isinstance(node, GraspNode):
+                kids = [(float(dv), walk(n)) for dv, n in node.branches]
+                d = {"grasp": float(node.grasp), "branches": [[dv, h] for dv, (h, _) in kids]}
+                dep = 1 + max((k for _, (_, k) in kids), default=0)
+            else:
+                d, dep = node.to_json(), 0
+            got = memo[id(node)] = (hashlib.sha256(json.dumps(d, sort_keys=True).encode()).hexdigest(), dep)
+        return got
+
+    root_hash, length = walk(plan.root)
+    head = {"eps": float(plan.eps), "planner": plan.planner, "parts": list(plan.parts), "root": root_hash,
+            "length": length}
+    for k, v in plan.extras.items():
+        head.setdefault(k, v)
+    return hashlib.sha256(json.dumps(head, sort_keys=True).encode()).hexdigest()
+
+
 def measure(workload: str, parts, eps: float, cap: float) -> dict:
     lib, old_lib = PartLibrary(parts), base_graph.PartLibrary(parts)
-    t_new, res = _timed(suboptimal, lib, eps)
-    t_old, old = _timed(base_suboptimal.suboptimal, old_lib, eps, time_limit=cap)
+    t_new, c_new, res = _timed(suboptimal, lib, eps)
+    t_old, c_old, old = _timed(base_suboptimal.suboptimal, old_lib, eps, time_limit=cap)
     plan = res.plan
-    tv_new, rep = _timed(verify_plan, lib, plan, tolerances=True)
-    tv_old, old_rep = _timed(base_verify.verify_plan, old_lib, plan, tolerances=True, time_limit=cap)
+    tv_new, _, rep = _timed(verify_plan, lib, plan, tolerances=True)
+    tv_old, _, old_rep = _timed(base_verify.verify_plan, old_lib, plan, tolerances=True, time_limit=cap)
     row = {"workload": workload, "parts": len(parts), "eps": eps, "n": lib.n,
            "suboptimal_s": t_new, "baseline_suboptimal_s": t_old if old is not None else None,
            "suboptimal_ratio": (t_old / t_new) if old is not None else None,
            "suboptimal_ratio_at_least": t_old / t_new,
-           "plans_identical": _same(plan.to_json(), old.plan.to_json()) if old is not None else None,
+           # CPU seconds of this process: on a shared machine less noisy than wall time
+           "suboptimal_cpu_s": c_new, "baseline_suboptimal_cpu_s": c_old,
+           "suboptimal_cpu_ratio_at_least": c_old / c_new,
+           "plans_identical": plan_fingerprint(plan) == plan_fingerprint(old.plan) if old is not None else None,
+           "plan_sha256": plan_fingerprint(plan),
            "grasps_placed": res.events["grasps"], "lookahead_searches": res.events["lookahead"],
            "verify_s": tv_new, "baseline_verify_s": tv_old if old_rep is not None else None,
            "verify_ratio": (tv_old / tv_new) if old_rep is not None else None,
@@ -127,6 +164,7 @@ def main(quick: bool = False, sizes=None, cap: float | None = None, issue9: bool
     for r in rows:
         tag = f"{r['workload']}_{r['parts']}"
         summary[f"{tag}_suboptimal_ratio_at_least"] = r["suboptimal_ratio_at_least"]
+        summary[f"{tag}_suboptimal_cpu_ratio_at_least"] = r["suboptimal_cpu_ratio_at_least"]
         summary[f"{tag}_verify_ratio_at_least"] = r["verify_ratio_at_least"]
     series = {
         "SUBOPTIMAL (package)": (ns, [r["suboptimal_s"] for r in sweep]),
@@ -141,8 +179,11 @@ def main(quick: bool = False, sizes=None, cap: float | None = None, issue9: bool
         f"bench_graph.random_library(k, seed=7k+1, dense=True) at eps {SWEEP_EPS}; issue9: 30 random hexagons "
         f"(seed 0) at eps {ISSUE9_EPS}, SUBOPTIMAL then verify with tolerances (as `shapediam verify`). "
         f"Baseline calls stop at {cap:g} s (their time limit): `*_ratio` is then empty and `*_ratio_at_least` "
-        "a lower bound. `plans_identical` / `reports_identical`: the JSON of the package's and the baseline's "
-        "plan (report) are equal (empty when the baseline was stopped)."
+        "a lower bound. `*_cpu_*`: this process's CPU seconds (less noisy than wall time on the shared machine). "
+        "`plans_identical` / `reports_identical`: the JSON of the package's and the baseline's "
+        "plan (report) are equal (empty when the baseline was stopped); plans are compared through "
+        "`plan_sha256`, the SHA-256 of the plan's JSON as a Merkle tree (from 24 parts the JSON with "
+        "every shared subtree spelled out runs to gigabytes)."
     )
     write_results("bench_planners", rows, summary, notes)
     return {"rows": rows, "summary": summary}

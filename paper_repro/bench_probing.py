@@ -12,12 +12,22 @@ Targets (issue 6): within 2x of the optimal count on every instance where the
 optimum is known; 10,000 edges (placement + Gamma of the initial set +
 Bronnimann-Goodrich) in under 10 s.
 
-Plot: ``figures/bench_probing.png`` (worst time per size against n, log-log).
+Targets (issue 10), in a scaling section (:func:`scaling`, one Valtr polygon per
+size, seed 0, slack 0.01): probe selection (placement + Gamma of the initial set
++ Bronnimann-Goodrich) at 10^5 edges at least 3x faster than the code before
+issue 10 (``paper_repro/baselines/probing_*.py``, commit 4e6bd7c, run in the
+same process on the same polygon; it must choose the same probes), and 10^6
+edges within 60 s. Results: ``paper_repro/results/bench_probing_scaling.*`` (``--scaling-only``
+reruns just this section and merges its summary into ``bench_probing``'s).
+
+Plots: ``figures/bench_probing.png`` (worst time per size against n, log-log) and
+``figures/bench_probing_scaling.png`` (the scaling section).
 ``python -m paper_repro.bench_probing [--quick] [--sizes 8,16,...] [--out DIR]``.
 """
 
 from __future__ import annotations
 
+import inspect
 import math
 import time
 
@@ -122,7 +132,122 @@ def instance(family: str, n: int, seed: int, slack: float, milp: float) -> dict:
     return row
 
 
+SCALING_SIZES = (10**4, 10**5, 10**6)
+# The pre-issue-10 code takes about a minute at 10^5 edges and its 3-D qhull grows faster than linearly:
+# at 10^6 it would take the better part of an hour of the shared machine, so it stops at 10^5.
+BASELINE_MAX_EDGES = 10**5
+
+
+def _selection_steps(P: Polygon, placement, displacement, selection) -> dict:
+    """Placement, Gamma, the cover problem and Bronnimann-Goodrich timed apart, with the modules given."""
+    sigma = 0.05 * float(np.median(P.edge_lengths))
+    eps = sigma / 50
+    t = [time.perf_counter()]
+    pl = placement.initial_probes(P, sigma)
+    t.append(time.perf_counter())
+    S = displacement.displacement_polytope(pl.probes, eps)
+    t.append(time.perf_counter())
+    prob = selection.CoverProblem(pl.probes, eps, 1.01 * S.gamma)
+    t.append(time.perf_counter())
+    bg = selection.bronnimann_goodrich(prob, seed=0)
+    t.append(time.perf_counter())
+    assert bg.feasible
+    steps = dict(zip(("placement", "gamma", "cover_problem", "bg"), np.diff(t).tolist()))
+    return {"probes": len(pl.probes), "Gamma": float(S.gamma), "indices": tuple(int(i) for i in bg.indices),
+            "count": bg.count, "total": t[-1] - t[0], **steps}
+
+
+def scaling(sizes=SCALING_SIZES) -> tuple[list[dict], dict]:
+    """Issue 10's rows: probe selection at 10^4 ... 10^6 edges, the package against its pre-issue-10 code.
+
+    Both run on the same polygon in this process, one after the other (best
+    of two below 10^5 edges, one run above); the old code up to
+    :data:`BASELINE_MAX_EDGES`. Each step is timed apart so that the row
+    shows where the time goes.
+    """
+    import shapediam.probing.displacement as new_d
+    import shapediam.probing.placement as new_p
+    import shapediam.probing.selection as new_s
+    from paper_repro.baselines import probing_displacement as old_d
+    from paper_repro.baselines import probing_placement as old_p
+    from paper_repro.baselines import probing_selection as old_s
+
+    rows, at = [], {}
+    for n in sizes:
+        P = valtr_polygon(n, 0)  # P.n may fall a little short of n: Valtr's edge vectors can be parallel
+        reps = 2 if n < 10**5 else 1
+        new = min((_selection_steps(P, new_p, new_d, new_s) for _ in range(reps)), key=lambda r: r["total"])
+        row = {"n_asked": n, "n": P.n, "probes": new["probes"], "count": new["count"], "t_total": new["total"],
+               **{f"t_{k}": new[k] for k in ("placement", "gamma", "cover_problem", "bg")}}
+        if n <= BASELINE_MAX_EDGES:
+            old = min((_selection_steps(P, old_p, old_d, old_s) for _ in range(reps)), key=lambda r: r["total"])
+            row.update({"t_total_before": old["total"],
+                        **{f"t_{k}_before": old[k] for k in ("placement", "gamma", "cover_problem", "bg")},
+                        "speedup": old["total"] / new["total"],
+                        "same_selection": old["indices"] == new["indices"] and old["Gamma"] == new["Gamma"]})
+        else:
+            row.update({"t_total_before": None, "t_placement_before": None, "t_gamma_before": None,
+                        "t_cover_problem_before": None, "t_bg_before": None, "speedup": None,
+                        "same_selection": None})
+        rows.append(row)
+        at[n] = row
+        print(f"  scaling n={P.n}: {row['t_total']:.3g}s (placement {row['t_placement']:.3g}, Gamma "
+              f"{row['t_gamma']:.3g}, cover {row['t_cover_problem']:.3g}, BG {row['t_bg']:.3g}); before: "
+              f"{row['t_total_before']}, same selection {row['same_selection']}", flush=True)
+    ns = [r["n"] for r in rows]
+    summary = {
+        "scaling_sizes": ns,
+        "scaling_slope_total": loglog_slope(ns, [r["t_total"] for r in rows]),
+        "scaling_same_selection_as_before": all(r["same_selection"] for r in rows if r["same_selection"] is not None),
+        "scaling_speedup_n1e5": at[10**5]["speedup"] if 10**5 in at else None,
+        "scaling_seconds_n1e6": at[10**6]["t_total"] if 10**6 in at else None,
+    }
+    summary["target_3x_faster_at_1e5_met"] = (summary["scaling_speedup_n1e5"] >= 3
+                                             if summary["scaling_speedup_n1e5"] is not None else None)
+    summary["target_1e6_within_60s_met"] = (summary["scaling_seconds_n1e6"] <= 60
+                                           if summary["scaling_seconds_n1e6"] is not None else None)
+    old = [r for r in rows if r["t_total_before"] is not None]
+    plot_loglog("bench_probing_scaling", {
+        "shapediam (placement + Gamma + BG)": (ns, [r["t_total"] for r in rows]),
+        "shapediam Gamma of the initial set": (ns, [r["t_gamma"] for r in rows]),
+        "shapediam Bronnimann-Goodrich": (ns, [r["t_bg"] for r in rows]),
+        "before issue 10 (placement + Gamma + BG)": ([r["n"] for r in old], [r["t_total_before"] for r in old]),
+    }, "edges n", "Probe selection, package vs its pre-issue-10 code")
+    notes = (inspect.cleandoc(scaling.__doc__) + "\n\nValtr polygon, seed 0, sigma = 0.05 x median edge, eps = "
+             "sigma / 50, target 1.01 Gamma(S), BG seed 0. `t_*_before`: the same steps with "
+             "`paper_repro/baselines/probing_{placement,displacement,selection}.py` (commit 4e6bd7c, only the imports "
+             "made absolute; the Polygon is the package's); `same_selection`: the same probes chosen and the same "
+             "Gamma. Wall seconds on the shared 2-core machine: compare the ratio `speedup`.")
+    write_results("bench_probing_scaling", rows, summary, notes)
+    return rows, summary
+
+
+def merge_scaling() -> dict:
+    """Rerun only :func:`scaling` and merge its summary entries into the existing ``bench_probing`` results.
+
+    The other rows and entries stay as they were; their plot is left alone.
+    """
+    import json
+    import os
+    from pathlib import Path
+
+    from paper_repro.benchlib import RESULTS
+
+    src = Path(os.environ.get("SHAPEDIAM_RESULTS_DIR") or RESULTS) / "bench_probing.json"
+    if not src.exists():
+        src = RESULTS / "bench_probing.json"
+    old = json.loads(src.read_text(encoding="utf-8"))
+    _, scaled = scaling()
+    summary = {k: v for k, v in old["summary"].items() if not k.startswith(("scaling_", "target_"))}
+    summary.update(scaled)
+    md = src.with_suffix(".md")
+    notes = md.read_text(encoding="utf-8").split("\n\n| ")[0].split("\n", 2)[2].strip() if md.exists() else ""
+    write_results("bench_probing", old["rows"], summary, notes)
+    return summary
+
+
 def main(quick: bool = False, sizes=None) -> dict:
+    sizes_given = sizes is not None
     if sizes is None:
         sizes = [8, 16, 32, 64, 128, 256] if quick else [8, 16, 32, 64, 128, 256, 512, 1024, 2048, 4096, 10000]
     rows = []
@@ -200,11 +325,31 @@ def main(quick: bool = False, sizes=None) -> dict:
         "computed or not finished: the MILP runs on every instance up to 128 edges for 60 s, and beyond on seed 0 at "
         "slack 0.01 for 15 s); lp, lb = LP relaxation and the integer bound (with the unfinished MILP's bound over "
         "the ranges it generated, when larger); *_ratio = count / (opt or lb).")
+    # --quick and --sizes trial runs: the scaling section at small sizes only
+    _, scaled = scaling((10**3, 10**4) if quick or sizes_given else SCALING_SIZES)
+    summary.update(scaled)
     write_results("bench_probing", rows, summary, notes)
     return summary
+
+
+def cli(argv=None) -> int:
+    """The benchmark's command line; ``--scaling-only [--out DIR]`` reruns just the scaling section and merges it."""
+    import sys
+
+    from paper_repro.benchlib import OneLineParser, set_output_dir
+
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if "--scaling-only" in argv:
+        ap = OneLineParser(prog="python -m paper_repro.bench_probing --scaling-only")
+        ap.add_argument("--scaling-only", action="store_true")
+        ap.add_argument("--out", default=None, help="write results/ and figures/ under DIR instead")
+        set_output_dir(ap.parse_args(argv).out)
+        print(merge_scaling())
+        return 0
+    return bench_cli("bench_probing", main, argv, sizes_help="edge counts, e.g. 8,16,32")
 
 
 if __name__ == "__main__":
     import sys
 
-    sys.exit(bench_cli("bench_probing", main, sizes_help="edge counts, e.g. 8,16,32"))
+    sys.exit(cli())

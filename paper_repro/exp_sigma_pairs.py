@@ -14,15 +14,23 @@ It also records the two kinds of pairs no plan separates: d-equivalent ones
 with a constant sensor function (a square and a rhombus of the same height),
 which are *not* d-equivalent.
 
-``python -m paper_repro.exp_sigma_pairs [--check]`` writes the data file and
+``python -m paper_repro.exp_sigma_pairs [--check] [--quick] [--workers N | --scheduler
+ADDRESS] [--out DIR]`` writes the data file and
 ``paper_repro/results/exp_sigma_pairs.json``; ``--check`` compares the
 committed data file with what the code builds and exits 1 if they differ.
+The exact checks of the pairs and of the sweep's part pairs are independent
+trials, run through :func:`shapediam.parallel.run_trials` (in this process,
+on local processes or on a Dask cluster) with the same bytes written in
+every mode; ``--quick`` sweeps up to 2 inner directions instead of 3, and
+``--out DIR`` writes ``DIR/data`` and ``DIR/results`` instead.
 """
 
 from __future__ import annotations
 
+import argparse
 import itertools
 import json
+import os
 import sys
 from fractions import Fraction as F
 from pathlib import Path
@@ -136,13 +144,8 @@ def check_pair_exact(rec: dict) -> dict:
             "depth": depth.get((i, j)), "steps": (SA.n_steps, SB.n_steps)}
 
 
-def conjecture_sweep(max_inner: int = 3) -> list[dict]:
-    """Least c over every witnessing pair, for plateau pairs of growing complexity.
-
-    For k = 0..max_inner inner directions on each side, all feasible inner
-    sets from :data:`SWEEP_INNER` (family plateau-a's anchors) are built and
-    every pair of them with the same k or k + 1 is measured exactly.
-    """
+def _sweep_sensors(max_inner: int) -> dict:
+    """The exact sensors of the sweep's plateau-a parts with 0..max_inner inner directions, keyed by them."""
     tr, tl, H, W = FAMILIES["plateau-a"]
     sensors = {}
     for k in range(max_inner + 1):
@@ -153,26 +156,66 @@ def conjecture_sweep(max_inner: int = 3) -> list[dict]:
             S = exact_sensor(v)
             if S.n_steps == 3 + k:
                 sensors[inner] = S
-    rows = []
+    return sensors
+
+
+def _sweep_jobs(max_inner: int) -> list[tuple]:
+    """``(k, sensor_a, sensor_b)`` for every pair the sweep measures, in its order (k, then pair)."""
+    sensors = _sweep_sensors(max_inner)
+    jobs = []
     for k in range(max_inner + 1):
-        cs, pairs, insep = [], 0, 0
         ks = [x for x in sensors if len(x) == k]
         for x, y in itertools.combinations(ks + [z for z in sensors if len(z) == k + 1], 2):
-            if len(x) != k:
-                continue
-            SA, SB = sensors[x], sensors[y]
-            wit = exact_sigma_witnesses(SA, SB)
-            dep = exact_separation_depths(SA, SB)
-            pairs += 1
-            for w in wit:
-                if w in dep:
-                    cs.append(dep[w])
-                else:
-                    insep += 1
-        rows.append({"inner_directions": k, "stable_orientations": 3 + k, "pairs": pairs,
+            if len(x) == k:
+                jobs.append((k, sensors[x], sensors[y]))
+    return jobs
+
+
+def _sweep_pair(SA, SB) -> tuple[list[int], int]:
+    """One pair of the sweep: the depths c at its separable witnesses, and how many witnesses are inseparable."""
+    dep = exact_separation_depths(SA, SB)
+    cs, insep = [], 0
+    for w in exact_sigma_witnesses(SA, SB):
+        if w in dep:
+            cs.append(dep[w])
+        else:
+            insep += 1
+    return cs, insep
+
+
+def _sweep_rows(max_inner: int, jobs, results) -> list[dict]:
+    rows = []
+    for k in range(max_inner + 1):
+        mine = [res for (kk, _, _), res in zip(jobs, results) if kk == k]
+        cs = [c for res in mine for c in res[0]]
+        insep = sum(res[1] for res in mine)
+        rows.append({"inner_directions": k, "stable_orientations": 3 + k, "pairs": len(mine),
                      "witness_pairs": len(cs) + insep, "inseparable": insep,
                      "max_c": max(cs) if cs else None, "min_c": min(cs) if cs else None})
     return rows
+
+
+def conjecture_sweep(max_inner: int = 3, workers: int | None = 1, scheduler=None) -> list[dict]:
+    """Least c over every witnessing pair, for plateau pairs of growing complexity.
+
+    For k = 0..max_inner inner directions on each side, all feasible inner
+    sets from :data:`SWEEP_INNER` (family plateau-a's anchors) are built and
+    every pair of them with the same k or k + 1 is measured exactly. Each
+    pair is a trial of :func:`shapediam.parallel.run_trials` (``workers``
+    local processes or a Dask ``scheduler``); the rows do not depend on which.
+    """
+    from shapediam.parallel import run_trials
+
+    jobs = _sweep_jobs(max_inner)
+    return _sweep_rows(max_inner, jobs, run_trials(_trial, [("sweep", a, b) for _, a, b in jobs],
+                                                   workers=workers, scheduler=scheduler))
+
+
+def _trial(job):
+    """One independent exact computation: ``("check", record)`` or ``("sweep", sensor_a, sensor_b)``."""
+    if job[0] == "check":
+        return check_pair_exact(job[1])
+    return _sweep_pair(job[1], job[2])
 
 
 def counterexamples() -> dict:
@@ -195,29 +238,81 @@ def counterexamples() -> dict:
     return out
 
 
+def summarise(pairs: list[dict], max_inner: int = 3, workers: int | None = 1, scheduler=None) -> dict:
+    """The results file's content: the exact checks of ``pairs``, the sweep up to ``max_inner``, the counterexamples.
+
+    The pairs' checks and the sweep's pairs run as one batch of trials
+    (:func:`shapediam.parallel.run_trials`, results in trial order), so the
+    summary is the same in this process, on ``workers`` local processes and
+    on a Dask ``scheduler``.
+    """
+    from shapediam.parallel import run_trials
+
+    sweep = _sweep_jobs(max_inner)
+    results = run_trials(_trial, [("check", r) for r in pairs] + [("sweep", a, b) for _, a, b in sweep],
+                         workers=workers, scheduler=scheduler)
+    checks = results[:len(pairs)]
+    return {"pairs": len(pairs),
+            "constructions": sorted({r["construction"] for r in pairs}),
+            "checks": [{"name": " / ".join(p["name"] for p in r["parts"]), **c, "steps": list(c["steps"])}
+                       for r, c in zip(pairs, checks)],
+            "sweep": _sweep_rows(max_inner, sweep, results[len(pairs):]),
+            "never_separated": counterexamples()}
+
+
+def _outputs() -> tuple[Path, Path]:
+    """The data and results files: the committed ones, or under ``--out DIR`` (``SHAPEDIAM_RESULTS_DIR``)."""
+    out = os.environ.get("SHAPEDIAM_RESULTS_DIR")
+    if not out:
+        return DATA, RESULTS
+    out = Path(out)
+    return out.parent / "data" / DATA.name, out / RESULTS.name
+
+
 def main(argv=None) -> int:
-    argv = sys.argv[1:] if argv is None else argv
+    """``python -m paper_repro.exp_sigma_pairs``: 0, 1 (``--check`` found a difference) or 2 (bad option, cluster)."""
+    from paper_repro.benchlib import OneLineParser, set_output_dir
+    from shapediam.errors import ShapediamError
+    from shapediam.parallel import parse_workers
+
+    def workers(text):
+        try:
+            return parse_workers(text)
+        except ShapediamError as exc:
+            raise argparse.ArgumentTypeError(str(exc)) from None
+
+    ap = OneLineParser(prog="python -m paper_repro.exp_sigma_pairs")
+    ap.add_argument("--check", action="store_true", help="compare the committed data file with the construction")
+    ap.add_argument("--quick", action="store_true", help="sweep up to 2 inner directions (default 3)")
+    ap.add_argument("--workers", type=workers, default=None,
+                    help="local processes (default: auto, the machine's cores)")
+    ap.add_argument("--scheduler", default=None, help="Dask scheduler address, e.g. tcp://host:8786")
+    ap.add_argument("--out", default=None, help="write data/ and results/ under DIR instead")
+    a = ap.parse_args(sys.argv[1:] if argv is None else argv)
+    set_output_dir(a.out)
+    data, results = _outputs()
     pairs = build_pairs()
     doc = {"pairs": pairs}
     text = json.dumps(doc, indent=1) + "\n"
-    if "--check" in argv:
-        same = DATA.exists() and json.loads(DATA.read_text()) == doc
+    if a.check:
+        same = data.exists() and json.loads(data.read_text()) == doc
         print("data file matches" if same else "data file differs from the construction")
         return 0 if same else 1
-    DATA.parent.mkdir(parents=True, exist_ok=True)
-    DATA.write_text(text)
-    checks = [check_pair_exact(r) for r in pairs]
-    summary = {"pairs": len(pairs),
-               "constructions": sorted({r["construction"] for r in pairs}),
-               "checks": [{"name": " / ".join(p["name"] for p in r["parts"]), **c, "steps": list(c["steps"])}
-                          for r, c in zip(pairs, checks)],
-               "sweep": conjecture_sweep(),
-               "never_separated": counterexamples()}
-    RESULTS.write_text(json.dumps(summary, indent=1) + "\n")
-    print(json.dumps({"pairs": len(pairs), "max_c": max(c["depth"] for c in checks),
+    try:
+        summary = summarise(pairs, max_inner=2 if a.quick else 3, workers=a.workers, scheduler=a.scheduler)
+    except ShapediamError as exc:
+        print(f"{ap.prog}: error: {exc}", file=sys.stderr)
+        return 2
+    data.parent.mkdir(parents=True, exist_ok=True)
+    data.write_text(text)
+    results.parent.mkdir(parents=True, exist_ok=True)
+    results.write_text(json.dumps(summary, indent=1) + "\n")
+    print(json.dumps({"pairs": len(pairs), "max_c": max(c["depth"] for c in summary["checks"]),
                       "sweep": summary["sweep"], "never_separated": summary["never_separated"]}, indent=1))
     return 0
 
 
 if __name__ == "__main__":
-    raise SystemExit(main())
+    from paper_repro import exp_sigma_pairs  # trials pickle by module name, not __main__
+
+    raise SystemExit(exp_sigma_pairs.main())

@@ -6,7 +6,8 @@ named by the concept of the papers they implement and imported on their own
 (they pull in networkx or cvxpy only when used):
 
 - ``shapediam.geometry``: parts (``polygon``, generalized parts in ``arcs``) and
-  their exact diameter functions (``diameter``, ``arc_diameter``; ``exact`` in sympy).
+  their exact diameter functions (``diameter``, ``arc_diameter``; ``exact`` in sympy);
+  ``functions``: piecewise sinusoids given as candidate diameter functions.
 - ``shapediam.shape``: what d determines: ``validity`` (Theorem 1),
   ``reconstruction`` (Lemmas 1-2, Theorem 2, Appendix A), ``family`` (Theorem 3),
   ``minimal``, ``segments``, ``reductions`` (Section 2.1), ``generalized`` (Section 4).

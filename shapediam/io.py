@@ -296,7 +296,8 @@ def parse_parts(data, source: str = "parts file", bulges: bool = False) -> list[
             if not bulges:
                 # Treating arc edges as straight would silently be wrong.
                 raise FileFormatError(f"{source}: part {i} ({name!r}): 'bulges' (arc edges) are not supported "
-                                      "by this command; 'shapediam diameter' reads generalized parts")
+                                      "by this command; 'shapediam diameter', 'plan', 'verify' and 'orient' read "
+                                      "generalized parts")
             parts.append(_arc_part(item, i, name, source))
             continue
         try:

@@ -36,11 +36,15 @@ import numpy as np
 REL_TOL = 1e-9
 ANGLE_TOL = 1e-9
 BOUNDARY_MARGIN = 1e-6
+ARC_ROUNDING = 16 * np.finfo(float).eps
+"""Relative rounding of a width computed through an arc's centre (a few ulps; measured 2-4 eps): an arc
+whose radius times this passes the length tolerance is too flat to compute with (``geometry.arcs``)."""
 
 __all__ = [
     "REL_TOL",
     "ANGLE_TOL",
     "BOUNDARY_MARGIN",
+    "ARC_ROUNDING",
     "length_tol",
     "lengths_close",
     "angles_close",

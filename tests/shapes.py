@@ -91,3 +91,35 @@ FILLETED_SQUARE = {
 }
 CURVED = {"disc": DISC, "reuleaux_triangle": REULEAUX_TRIANGLE, "reuleaux_pentagon": REULEAUX_PENTAGON,
           "filleted_square": FILLETED_SQUARE}
+
+# -- appended for set-valued squeezing of partial plateaus (intervals.py) --
+_TH50 = math.radians(50)
+# A 50 degree circular sector of radius 1: the apex against its arc is a partial plateau (a ridge of d).
+CIRCULAR_SECTOR = {"vertices": [[0, 0], [1, 0], [math.cos(_TH50), math.sin(_TH50)]],
+                   "bulges": [0, math.tan(_TH50 / 4), 0]}
+
+
+def filleted_sector(angle: float, radius: float, fillet: float, turn: float = 0.0, at=(0.0, 0.0)) -> dict:
+    """A part record: a circular sector (apex at ``at``), its two arc corners rounded by arcs of radius ``fillet``.
+
+    The fillet circle touching the edge ``y = 0`` and the sector's circle from
+    inside has its centre at ``(t, fillet)`` with ``|c| = radius - fillet``;
+    the apex against the big arc stays a partial plateau of width ``radius``.
+    Needs ``angle`` above twice the fillet's share of the arc, below pi.
+    """
+    t = math.sqrt((radius - fillet) ** 2 - fillet ** 2)
+    a = math.atan2(fillet, t)  # the outward normal where the fillet meets the big arc
+    p1, p2 = (t, 0.0), (radius * math.cos(a), radius * math.sin(a))
+    mirror = lambda p: (p[0] * math.cos(angle) + p[1] * math.sin(angle),  # noqa: E731 - in the bisector
+                        p[0] * math.sin(angle) - p[1] * math.cos(angle))
+    c, s = math.cos(turn), math.sin(turn)
+    V = [(0.0, 0.0), p1, p2, mirror(p2), mirror(p1)]
+    f = math.tan((a + math.pi / 2) / 4)
+    return {"vertices": [[c * x - s * y + at[0], s * x + c * y + at[1]] for x, y in V],
+            "bulges": [0.0, f, math.tan((angle - 2 * a) / 4), f, 0.0]}
+
+
+# A vertex at the origin under an arc of radius 1 about it (normals 60..120 degrees), the vertex's own normal cone
+# narrower: d is 1 on a 30 degree plateau and rises on both sides (a valley: the steps beside it squeeze into its ends).
+PLATEAU_VALLEY = {"vertices": [[0, 0], [0.5, 0.134], [0.5, SQRT3 / 2], [-0.5, SQRT3 / 2], [-0.5, 0.134]],
+                  "bulges": [0, 0, math.tan(math.pi / 12), 0, 0]}

@@ -189,3 +189,43 @@ def test_experiment_command_unreachable_scheduler_one_line(capsys):
     assert info.value.code == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "--workers" in err[0]
+
+
+def test_sigma_pairs_experiment_same_bytes_on_two_processes():
+    from paper_repro import exp_sigma_pairs as exp
+
+    pairs = exp.build_pairs()[:4]
+    serial = exp.summarise(pairs, max_inner=1, workers=1)
+    pooled = exp.summarise(pairs, max_inner=1, workers=2)
+    assert _bytes(pooled) == _bytes(serial)
+    # the same entries as the committed full run (13 pairs, sweep up to 3 inner directions); row k also
+    # pairs parts with k + 1 inner directions, so only row 0 is complete at max_inner = 1
+    saved = json.loads(exp.RESULTS.read_text())
+    assert serial["checks"] == saved["checks"][:4] and serial["sweep"][:1] == saved["sweep"][:1]
+    assert serial["never_separated"] == saved["never_separated"]
+
+
+def test_sigma_pairs_command_errors_are_one_line_and_write_nothing(tmp_path, monkeypatch, capsys):
+    pytest.importorskip("distributed")
+    from paper_repro import exp_sigma_pairs as exp
+
+    monkeypatch.setenv("SHAPEDIAM_RESULTS_DIR", str(tmp_path / "unused"))  # restored after --out sets it
+    out = tmp_path / "out"
+    assert exp.main(["--out", str(out), "--scheduler", f"tcp://127.0.0.1:{_closed_port()}"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "cannot reach the Dask scheduler" in err[0]
+    assert not out.exists()
+    with pytest.raises(SystemExit) as info:
+        exp.main(["--workers", "0"])
+    assert info.value.code == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "--workers" in err[0]
+
+
+def test_plateaus_experiment_same_records_on_two_processes():
+    from paper_repro import exp_plateaus as exp
+
+    serial, _ = exp.run(3, per_part=1, workers=1)
+    pooled, times = exp.run(3, per_part=1, workers=2)
+    assert _bytes(pooled) == _bytes(serial) and len(times) == 3
+    assert [r["set"] for r in serial] == [0, 1, 2]

@@ -11,7 +11,12 @@ made by ``suboptimal`` and says so (``"planner": "suboptimal"``,
 
 ``--orient`` gives each leaf an ``orient`` object (docs/formats.md, "Plan
 file"): the squeeze sequence orienting each part that reaches it
-(:mod:`shapediam.orienting.leaves`); without it the output is unchanged.
+(:mod:`shapediam.orienting.leaves`), generalized parts included (a part with a
+partial plateau from the intervals it can have there); a part of constant
+width cannot be oriented (exit 2, the part named); without it the output is
+unchanged. With generalized parts every planner's plan carries
+``d_equivalent`` (:func:`shapediam.recognition.planning.d_equivalent_records`),
+and a plan telling no part apart because they are d-equivalent says so.
 """
 
 from __future__ import annotations
@@ -71,6 +76,21 @@ def _leaves(node: dict):
             yield from _leaves(branch["node"])
 
 
+def _d_classes(names: list, pairs: list) -> int:
+    """How many d-equivalence classes the plan's ``d_equivalent`` pairs leave of the parts."""
+    head = {n: n for n in names}
+
+    def find(n):
+        while head[n] != n:
+            n = head[n]
+        return n
+
+    for rec in pairs:
+        a, b = (find(n) for n in rec["parts"])
+        head[b] = a
+    return len({find(n) for n in names})
+
+
 def run(args) -> int:
     budget = budget_from_args(args)  # --time-limit covers the whole command, reading included
     from shapediam.recognition import as_parts  # parts with bulges (arcs, issue 12); polygons as before
@@ -102,11 +122,26 @@ def run(args) -> int:
     out["hull_used"] = [p.name for p in parts if p.hull_used]
     out.setdefault("warnings", [])
     if len(parts) > 1 and all(len(set(leaf)) == len(parts) for leaf in _leaves(out["root"])):
-        # Not "they differ at no eps": planners list eps-confusable pairs in sigma_equivalent too (at
-        # threshold 2 eps), and 'shapediam verify' rejects a leaf of parts that are not truly sigma-equivalent.
-        warn(out, f"the plan tells no part apart: every leaf names all {len(parts)} parts; at --eps {args.eps:g} "
-                  "no grasp sequence separates them (sigma_equivalent lists the pairs and the threshold each was "
-                  "compared at); 'shapediam verify' fails such a plan unless the parts are truly sigma-equivalent, "
-                  "and a smaller --eps may tell them apart", "plan")
+        classes = _d_classes([p.name for p in parts], out.get("d_equivalent") or [])
+        if classes == 1:
+            # One diameter function up to a shift: every reading of one is a reading of the other, whatever eps.
+            warn(out, f"the plan tells no part apart: every leaf names all {len(parts)} parts; they are "
+                      "d-equivalent (one diameter function up to a shift; d_equivalent lists the pairs), so no "
+                      "grasp sequence at any --eps tells them apart ('shapediam verify' accepts such a leaf: "
+                      "d-equivalent parts are truly sigma-equivalent)", "plan")
+        else:
+            # Not "they differ at no eps": planners list eps-confusable pairs in sigma_equivalent too (at
+            # threshold 2 eps), and 'shapediam verify' rejects a leaf of parts that are not truly sigma-equivalent.
+            tail = ("a smaller --eps may tell apart only parts that are not d-equivalent (d_equivalent lists the "
+                    "pairs no eps separates)" if classes < len(parts) else "a smaller --eps may tell them apart")
+            warn(out, f"the plan tells no part apart: every leaf names all {len(parts)} parts; at --eps {args.eps:g} "
+                      "no grasp sequence separates them (sigma_equivalent lists the pairs and the threshold each was "
+                      "compared at); 'shapediam verify' fails such a plan unless the parts are truly "
+                      f"sigma-equivalent, and {tail}", "plan")
+    if out.get("unresolved"):
+        groups = "; ".join(", ".join(g) for g in out["unresolved"])
+        warn(out, f"the greedy rule (parts with partial plateaus) ended {len(out['unresolved'])} branch(es) without "
+                  f"telling these parts apart: {groups}; 'shapediam verify' fails such a plan: try --planner optimal "
+                  "(iterative deepening) or a smaller --eps", "plan")
     emit(out, args)
     return 0

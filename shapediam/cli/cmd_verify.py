@@ -8,7 +8,12 @@ largest sensor error bound), each found by bisection on the exact verifier;
 A plan whose leaves carry ``orient`` (``shapediam plan --orient``) also gets
 ``orient_correct`` and ``orient_failures``: every leaf's squeeze sequence,
 run exactly from every orientation the part can have there, ends at its
-``final`` (:func:`shapediam.orienting.verify.check_plan_orient`).
+``final`` (:func:`shapediam.orienting.leaves.check_orient`: for a part with
+a partial plateau, from the whole interval set it can have there).
+
+Parts may carry bulges (arcs), also with a partial plateau (a circular
+sector): their orientations are then tracked as sets, exactly
+(:mod:`shapediam.recognition.intervals`), instead of exit 2.
 """
 
 from __future__ import annotations
@@ -46,9 +51,9 @@ def run(args) -> int:
     from shapediam.orienting.leaves import has_orient
 
     if has_orient(plan.root):  # written by 'shapediam plan --orient'; other plans report as before
-        from shapediam.orienting.verify import check_plan_orient
+        from shapediam.orienting.leaves import check_orient  # polygons as before; partial plateaus as sets
 
-        out.update(check_plan_orient(parts, plan))
+        out.update(check_orient(parts, plan))
         orient_ok = out["orient_correct"]
     emit(out, args)
     return 0 if rep.correct and rep.orientations_correct is not False and orient_ok else 1

@@ -3,6 +3,8 @@
 - :mod:`.polygon`: convex polygons (hulls, orientations, the length scale).
 - :mod:`.diameter`: their exact diameter functions, piece by piece (O(n) rotating calipers).
 - :mod:`.exact`: the same quantities in exact (sympy) arithmetic.
+- :mod:`.functions`: piecewise sinusoids on S^1, the functions Theorem 1 asks about
+  (``shapediam.shape.validity`` decides which are diameter functions), and their file format.
 - :mod:`.arcs`, :mod:`.arc_diameter`: generalized polygons (segments and circular arcs, Laumond;
   Section 4, "Non-polygonal parts"), the DXF bulge convention of ``docs/formats.md``, their exact
   support and diameter functions.

@@ -163,9 +163,14 @@ class GeneralizedDiameterFunction:
 
     @cached_property
     def slope_jumps(self) -> np.ndarray:
-        """``d'(phi_j+) - d'(phi_j-)``: the summed length of the segments of orientation ``phi_j``, ``(Z,)``."""
+        """``d'(phi_j+) - d'(phi_j-)``: the summed length of the segments of orientation ``phi_j``, ``(Z,)``.
+
+        A sum of lengths (Lemma 2's ``t``), so never negative: a value below 0
+        by at most ``length_tol(scale)`` is rounding and is 0.
+        """
         x_left, x_right, prev = self._one_sided
-        return _ro(-self._l * np.sin(x_right) + self._l[prev] * np.sin(x_left) + 0.0)  # no -0.0
+        J = -self._l * np.sin(x_right) + self._l[prev] * np.sin(x_left)
+        return _ro(np.where((J < 0) & (J >= -length_tol(self.scale)), 0.0, J) + 0.0)  # no -0.0
 
     @cached_property
     def value_jumps(self) -> np.ndarray:

@@ -23,9 +23,9 @@ from functools import cached_property
 
 import numpy as np
 
-from shapediam.errors import DegenerateGeometryError, GeometryError, InvalidInputError
+from shapediam.errors import DegenerateGeometryError, GeometryError, InvalidInputError, InvalidTypeError
 from shapediam.geometry.polygon import Polygon, as_points
-from shapediam.tolerance import ANGLE_TOL, length_tol
+from shapediam.tolerance import ANGLE_TOL, ARC_ROUNDING, length_tol
 
 __all__ = ["GeneralizedPolygon", "generalized_parts", "disc", "reuleaux_polygon", "filleted_polygon"]
 
@@ -44,6 +44,20 @@ def _wrap_pi(x):
     return x - TWO_PI * np.ceil((x - PI) / TWO_PI)
 
 
+def _bulge_array(bulges) -> np.ndarray:
+    """The bulges as a float vector, refusing what the parts file refuses (strings, booleans, complex)."""
+    if isinstance(bulges, (str, bytes, dict)) or not hasattr(bulges, "__len__"):
+        raise GeometryError("bulges must be a list of numbers, one per edge")
+    arr = np.asarray(bulges, dtype=object)
+    if arr.ndim != 1:
+        raise GeometryError("bulges must be a list of numbers, one per edge")
+    for k, x in enumerate(arr):
+        # bool is an int and '0.2' converts to float: both are refused, as in a parts file.
+        if isinstance(x, (bool, np.bool_)) or not isinstance(x, (int, float, np.integer, np.floating)):
+            raise InvalidTypeError(f"bulges[{k}] must be a number, got {x!r}")
+    return np.array(arr, dtype=float)
+
+
 class GeneralizedPolygon:
     """A convex part bounded by segments and circular arcs (immutable).
 
@@ -59,13 +73,25 @@ class GeneralizedPolygon:
     ------
     GeometryError
         Wrong shapes, non-finite numbers, a repeated vertex, an inward arc
-        (``b < 0``), a reflex turn at a vertex counting the arcs' end tangents,
+        (``b < 0``), an arc too flat to compute (see Notes), a reflex turn at a vertex counting the arcs' end tangents,
         or a boundary that does not turn once (not convex).
+    InvalidTypeError
+        A bulge that is not a number (a string, a boolean, a complex number),
+        refused as in a parts file.
     DegenerateGeometryError
         No interior (for example two vertices joined by two segments).
 
     Notes
     -----
+    A bulge whose arc's sagitta ``|b_i| L_i / 2`` is at most
+    ``length_tol(size)`` (``L_i`` the chord, size the vertices' spread or the
+    longest chord) is a straight edge within the length tolerance and is
+    stored as 0: the width changes by less than the sagitta, and the
+    radius ``L_i / (4 b_i)`` of a nearly flat arc would swamp the pieces.
+    A slightly larger bulge whose radius ``r`` has ``16 eps r`` above that
+    tolerance is refused (GeometryError naming the edge): its widths would
+    carry rounding above the tolerance, yet it is not straight within it.
+
     Convexity is decided on tangent directions with ANGLE_TOL: the boundary's
     tangent must never turn right (a vertex's turn, from the incoming edge's
     end tangent to the outgoing one's start tangent, is in ``[0, pi)``) and
@@ -81,25 +107,36 @@ class GeneralizedPolygon:
         if bulges is None:
             b = np.zeros(n)
         else:
-            b = np.asarray(bulges, dtype=float) if not isinstance(bulges, (str, bytes, dict)) else None
-            if b is None or b.ndim != 1 or b.dtype.kind not in "fiu":
-                raise GeometryError("bulges must be a list of numbers, one per edge")
+            b = _bulge_array(bulges)
             if len(b) != n:
                 raise GeometryError(f"bulges must hold one number per edge: {n} vertices but {len(b)} bulges")
             if not np.all(np.isfinite(b)):
                 i = int(np.flatnonzero(~np.isfinite(b))[0])
                 raise GeometryError(f"bulge {i} is not a finite number")
-            if np.any(b < 0):
-                i = int(np.flatnonzero(b < 0)[0])
-                raise GeometryError(f"bulge {i} is {b[i]:g} < 0: an inward arc, so the part is not convex "
-                                    "(generalized parts must be convex; list vertices counter-clockwise)")
         chord = np.roll(V, -1, axis=0) - V
         L = np.hypot(chord[:, 0], chord[:, 1])
         scale = float(np.max(np.abs(V - V.mean(axis=0)))) if n else 0.0
         if np.any(L <= length_tol(max(scale, float(L.max())))):
             i = int(np.argmin(L))
             raise GeometryError(f"vertices {i} and {(i + 1) % n} coincide: every edge needs two distinct ends")
+        # An arc whose sagitta b L / 2 is below the length tolerance is a straight edge within
+        # tolerance (CAD exports write such bulges); kept as an arc its radius L / (4 b) would be
+        # astronomically large and the pieces l cos + c would cancel catastrophically.
+        b = np.where(np.abs(b) * L / 2 <= length_tol(max(scale, float(L.max()))), 0.0, b)
+        if np.any(b < 0):
+            i = int(np.flatnonzero(b < 0)[0])
+            raise GeometryError(f"bulge {i} is {b[i]:g} < 0: an inward arc, so the part is not convex "
+                                "(generalized parts must be convex; list vertices counter-clockwise)")
         theta = 4.0 * np.arctan(b)
+        with np.errstate(divide="ignore", over="ignore"):  # inf: refused just below
+            r = np.where(b > 0, L / (2 * np.sin(theta / 2)), 0.0)
+        # Widths from such an arc carry rounding of order r * eps (|centre - vertex| ~ r cancels
+        # against r); above the length tolerance the arc can neither be computed nor read as straight.
+        if np.any(r * ARC_ROUNDING > length_tol(max(scale, float(L.max())))):
+            i = int(np.argmax(r))
+            raise GeometryError(f"bulge {i} (edge {i} to {(i + 1) % n}) is {b[i]:g}: an arc so nearly flat (radius "
+                                f"{r[i]:.3g}, sagitta {b[i] * L[i] / 2:.3g}) that its width cannot be computed within "
+                                "the length tolerance; write 0 for a straight edge")
         psi = np.arctan2(chord[:, 1], chord[:, 0])
         t_start, t_end = psi - theta / 2, psi + theta / 2
         turn = _wrap_pi(t_start - np.roll(t_end, 1))

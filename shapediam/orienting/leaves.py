@@ -13,8 +13,21 @@ per part, the orientations the part can have there. From such a set
 squeeze sequence to one orientation: shorter than orienting from scratch,
 since the set is a subset of the stable orientations.
 
+Generalized parts (issue 12): a part without plateaus is walked as a
+polygon; a part with a *partial* plateau (a circular sector) rests, squeezed
+on its plateau, at a continuum of orientations, so its set at a leaf is a
+finite union of closed intervals (:func:`leaf_intervals`, the verifier's set
+walk of :mod:`shapediam.recognition.intervals`), and Goldberg's backward
+chaining on steps and identity pieces
+(:func:`shapediam.orienting.plateaus.plateau_plan`, what ``shapediam orient``
+runs for such parts) orients it from that set; :func:`check_orient` checks
+every sequence exactly. A curve of constant width cannot be oriented by
+squeezing at all (:class:`~shapediam.orienting.squeeze_plans.NotOrientableError`,
+naming the part).
+
 Nodes are read by duck typing (``branches``/``grasp`` or ``parts``), so the
-module needs nothing above it in the package.
+module imports nothing above it in the package at import time (the set walk
+and the checks import :mod:`shapediam.recognition` modules when called).
 """
 
 from __future__ import annotations
@@ -25,7 +38,15 @@ from fractions import Fraction
 from shapediam.tolerance import ANGLE_TOL
 from shapediam.orienting.verify import ExactSqueeze
 
-__all__ = ["leaf_orientations", "iter_leaves", "orient_leaves", "with_orient", "has_orient"]
+__all__ = ["leaf_orientations", "leaf_intervals", "iter_leaves", "orient_leaves", "with_orient", "has_orient",
+           "check_orient"]
+
+PI = math.pi
+
+
+def _kind(tf) -> str:
+    """``"steps"`` (a polygon, or an arc part without plateaus), ``"plateaus"`` or ``"constant"``."""
+    return getattr(tf, "kind", "steps")
 
 
 def iter_leaves(node):
@@ -127,13 +148,90 @@ def leaf_orientations(tfs: dict, root, eps: float) -> dict:
     return out
 
 
+def leaf_intervals(tfs: dict, root, eps: float) -> dict:
+    """Orientation sets each part with a partial plateau can have at each leaf it reaches.
+
+    The walk of :func:`shapediam.recognition.verify._plateau_walk` (the
+    verifier's, so the two agree): the first squeeze sends the unknown
+    orientation to every piece's image (a resting point, or the closed
+    plateau itself), each later grasp rotates the set and squeezes it
+    (:func:`shapediam.recognition.intervals.grasp`, pieces within
+    ``ANGLE_TOL`` of an end met on both sides), each image reads one diameter,
+    branched on as :func:`leaf_orientations` does.
+
+    Parameters
+    ----------
+    tfs : dict
+        Part name -> ArcTransferFunction (any kind but ``"constant"``).
+    root : GraspNode or Leaf
+    eps : float
+
+    Returns
+    -------
+    dict
+        ``(leaf number, part) -> list of (lo, hi)``, sorted closed intervals
+        (``lo`` in ``[0, pi)``, ``hi`` may pass pi; a point is ``(x, x)``);
+        None at a root leaf (no squeeze made).
+    """
+    import numpy as np
+
+    from shapediam.recognition.intervals import Atom, grasp, pieces
+
+    numbers = _leaf_numbers(root)
+    out: dict = {}
+    for name, tf in tfs.items():
+        if not hasattr(root, "branches"):
+            if name in root.parts:
+                out[(0, name)] = None
+            continue
+        seen: set = set()
+
+        def after(node, path, atom, D):
+            for i in _branches(node, D, eps):
+                child, here = node.branches[i][1], path + (i,)
+                key = (here, atom.lo, atom.hi)
+                if key in seen:
+                    continue
+                seen.add(key)
+                if not hasattr(child, "branches"):
+                    if name in child.parts:
+                        out.setdefault((numbers[here], name), set()).add((atom.lo, atom.hi))
+                    continue
+                for a2, D2 in grasp([tf], [atom], float(child.grasp)):
+                    after(child, here, a2, D2)
+
+        s, flat, z, r = pieces(tf)
+        e = np.append(s[1:], s[0] + PI)
+        for a, b, f, zz, rr in zip(s, e, flat, z, r):
+            after(root, (), Atom(0, float(a), float(b)) if f else Atom(0, float(zz), float(zz)), float(rr))
+    return {k: None if v is None else sorted(v) for k, v in out.items()}
+
+
+def _orientable(tfs: dict) -> None:
+    """Refuse a curve of constant width, naming it: no squeeze plan orients it (Gamma is the identity)."""
+    from shapediam.orienting.squeeze_plans import NotOrientableError
+
+    for name, tf in tfs.items():
+        if _kind(tf) == "constant":
+            raise NotOrientableError(f"part {name!r} cannot be oriented: it has constant width, so squeezed it "
+                                     "rests at any of a continuum of orientations (its diameter function is one "
+                                     "plateau, a squeeze never turns it); no squeeze plan orients it")
+
+
+def _points(S) -> tuple | None:
+    """The set as orientations when every interval is one (to ANGLE_TOL), else None."""
+    if all(hi - lo <= ANGLE_TOL for lo, hi in S):
+        return tuple(sorted({float(lo) for lo, _ in S}))
+    return None
+
+
 def orient_leaves(tfs: dict, plan, budget=None) -> list[dict]:
     """The squeeze sequence of every part at every leaf, depth first (what :func:`with_orient` attaches).
 
     Parameters
     ----------
     tfs : dict
-        Part name -> TransferFunction.
+        Part name -> TransferFunction (a generalized part's ArcTransferFunction too).
     plan : Plan
 
     Returns
@@ -144,13 +242,26 @@ def orient_leaves(tfs: dict, plan, budget=None) -> list[dict]:
         "period", "squeezes", "scratch_squeezes"}``: the rotation before each
         squeeze, from the orientations ``from`` the part can have at the leaf
         (a root leaf, where no squeeze was made: one blind squeeze first, its
-        rotation 0).
+        rotation 0). A part with a partial plateau whose set there is not
+        finitely many points has ``from`` None and ``intervals`` (its closed
+        intervals, ``[[lo, hi], ...]``), the set its sequence starts from.
+
+    Raises
+    ------
+    NotOrientableError
+        A part of constant width (named in the message).
     """
+    from shapediam.orienting.plateaus import piece_model, plateau_plan
     from shapediam.orienting.squeeze_plans import orient_from, orienting_plan, squeeze_model
 
-    reach = leaf_orientations(tfs, plan.root, plan.eps)
-    models = {n: squeeze_model(tf) for n, tf in tfs.items()}
-    scratch = {n: orienting_plan(models[n], budget) for n in tfs}
+    _orientable(tfs)
+    plain = {n: tf for n, tf in tfs.items() if _kind(tf) != "plateaus"}
+    flat = {n: tf for n, tf in tfs.items() if _kind(tf) == "plateaus"}
+    reach = leaf_orientations(plain, plan.root, plan.eps)
+    reach.update(leaf_intervals(flat, plan.root, plan.eps))
+    models = {n: squeeze_model(tf) for n, tf in plain.items()}
+    models.update((n, piece_model(tf)) for n, tf in flat.items())
+    scratch = {n: orienting_plan(models[n] if n in plain else tfs[n], budget) for n in tfs}
     out = []
     for i, leaf in enumerate(iter_leaves(plan.root)):
         seqs = []
@@ -162,12 +273,21 @@ def orient_leaves(tfs: dict, plan, budget=None) -> list[dict]:
                 budget.tick(i + 1, None, "orienting the leaves")
             if S is None:
                 p = scratch[name]
-                rot, frm = [0.0] + list(p.rotations), None
+                rot, frm, final, period = [0.0] + list(p.rotations), None, p.final, p.period
+            elif name in flat:
+                # Goldberg's chaining on the leaf's own intervals (plateau_plan takes unions of closed intervals):
+                # never longer than from scratch, since the set lies in what a blind squeeze leaves.
+                rot, final, _ = plateau_plan(models[name], [(float(lo), float(hi)) for lo, hi in S])
+                frm, period = _points(S), models[name].period
+                frm = None if frm is None else list(frm)
             else:
                 p = orient_from(models[name], sorted(S), budget)
-                rot, frm = list(p.rotations), sorted(S)
-            seqs.append({"part": name, "from": frm, "rotations": [float(x) for x in rot], "final": p.final,
-                         "period": p.period, "squeezes": len(rot), "scratch_squeezes": scratch[name].squeezes})
+                rot, frm, final, period = list(p.rotations), sorted(S), p.final, p.period
+            seq = {"part": name, "from": frm, "rotations": [float(x) for x in rot], "final": final,
+                   "period": period, "squeezes": len(rot), "scratch_squeezes": scratch[name].squeezes}
+            if name in flat and S is not None and frm is None:
+                seq["intervals"] = [[float(lo), float(hi)] for lo, hi in S]
+            seqs.append(seq)
         out.append({"leaf": i, "parts": list(leaf.parts), "sequences": seqs})
     return out
 
@@ -215,3 +335,76 @@ def with_orient(tfs: dict, plan, budget=None):
 def has_orient(root) -> bool:
     """Whether any leaf of the tree carries ``orient`` sequences."""
     return any(getattr(leaf, "orient", None) is not None for leaf in iter_leaves(root))
+
+
+def _exact_from(tf, rotations, final: float, period: float, intervals) -> bool:
+    """Do the rotations, run exactly (rationals) from every orientation in ``intervals``, end at ``final`` mod ``period``?
+
+    :func:`shapediam.orienting.plateaus.verify_plateaus` on a start set that
+    is a union of closed intervals (it takes points only): left-closed
+    pieces, the same exact squeeze and end test.
+    """
+    from fractions import Fraction as F
+
+    from shapediam.orienting.plateaus import _ExactPieces, _one_point, piece_model
+
+    model = piece_model(tf)
+    ex = _ExactPieces(tf)
+    S = {(F(float(lo)), F(float(hi))) for lo, hi in intervals}
+    for x in rotations:
+        S = ex.squeeze(S, F(float(x)), F(0), False)
+    return _one_point(S, final, period, model.q, ex.P)
+
+
+def check_orient(parts, plan) -> dict:
+    """Check a plan's leaf ``orient`` sequences for polygons and generalized parts (``shapediam verify``).
+
+    Parts without a partial plateau are checked by
+    :func:`shapediam.orienting.verify.check_plan_orient` (unchanged); a part
+    with one is walked as sets (:func:`leaf_intervals`, recomputed from the
+    plan, not read from the file) and its sequence at each leaf it reaches is
+    run exactly from that whole set (:func:`_exact_from`; a root leaf: one
+    blind squeeze, then the rest, by
+    :func:`~shapediam.orienting.plateaus.verify_plateaus`).
+
+    Parameters
+    ----------
+    parts : list of Part or (name, polygon) pairs
+    plan : Plan
+
+    Returns
+    -------
+    dict
+        ``{"orient_correct": bool, "orient_failures": [str, ...]}``.
+    """
+    from shapediam.errors import InvalidInputError
+    from shapediam.orienting.plateaus import piece_model, verify_plateaus
+    from shapediam.orienting.verify import check_plan_orient
+    from shapediam.recognition.squeeze import transfer_function
+
+    if not has_orient(plan.root):
+        raise InvalidInputError("the plan's leaves have no 'orient' sequences (write it with 'shapediam plan --orient')")
+    named = [(getattr(p, "name", None) or p[0], getattr(p, "polygon", None) or p[1]) for p in parts]
+    tfs = {n: transfer_function(P) for n, P in named}
+    plain = [(n, P) for n, P in named if _kind(tfs[n]) != "plateaus"]
+    flat = {n: tf for n, tf in tfs.items() if _kind(tf) == "plateaus"}
+    out = check_plan_orient(plain, plan) if plain else {"orient_correct": True, "orient_failures": []}
+    if not flat:
+        return out
+    listed = {(i, q.part): q for i, leaf in enumerate(iter_leaves(plan.root)) for q in leaf.orient or ()}
+    failures = list(out["orient_failures"])
+    for (leaf, name), S in sorted(leaf_intervals(flat, plan.root, plan.eps).items()):
+        seq = listed.get((leaf, name))
+        if seq is None:
+            failures.append(f"leaf {leaf}: no orient sequence for part {name!r}")
+            continue
+        tf = flat[name]
+        if S is None:  # a root leaf: the first squeeze is blind (its rotation is moot)
+            ok = verify_plateaus(tf, list(seq.rotations)[1:], seq.final, seq.period, piece_model(tf).q,
+                                 tolerance=False)[0]
+        else:
+            ok = _exact_from(tf, seq.rotations, seq.final, seq.period, S)
+        if not ok:
+            failures.append(f"leaf {leaf}: part {name!r} does not end at {seq.final!r} mod {seq.period!r} from "
+                            f"its orientations there ({len(S) if S else 'every'} interval(s))")
+    return {"orient_correct": not failures, "orient_failures": failures}

@@ -1,7 +1,8 @@
 """Recognising parts by squeezing them (Rao & Goldberg, Sections 3-4).
 
 - :mod:`.squeeze` (the transfer function Gamma), :mod:`.equivalence`, :mod:`.simulate`, :mod:`.graph` (the
-  graph of stable diameters), :mod:`.planning` (SUBOPTIMAL, OPT_GRASP as printed, the optimal planner,
+  graph of stable diameters; :mod:`.angle_sets`, its sets of grasp angles, :mod:`.good_partitions`,
+  Lemma 8's table), :mod:`.planning` (SUBOPTIMAL, OPT_GRASP as printed, the optimal planner,
   exhaustive search), :mod:`.plan` (the plan file), :mod:`.verify`, :mod:`.bayes`, :mod:`.cliques`;
   :mod:`.sigma_pairs` and :mod:`.resolving` (Section 4's open questions); :mod:`.arc_squeeze` (generalized parts).
 

@@ -21,8 +21,12 @@ representative stable orientation (0, step ``[0, pi)``) describes it exactly:
 the graph, the planners and the verifier, which see a part only through its
 readings and steps, treat it exactly; only the orientation a leaf reports is
 the representative. Parts with a plateau that is not the whole circle come to
-rest in a continuum of orientations; the finite-state planners refuse them
-(:class:`PlateauError`), the transfer function and the simulator take them.
+rest in a continuum of orientations: the finite-state attributes (steps,
+stable orientations) refuse them (:class:`PlateauError`); the graph, the
+planners and the verifier take them through orientation sets instead
+(:mod:`shapediam.recognition.intervals`,
+:mod:`shapediam.recognition.planning.plateaus`), as do the transfer function
+and the simulator here.
 
 Plateau ends belong to the plateau (``Gamma(s) = s``): a convention on a
 measure-zero set, as the left-closed steps of :mod:`shapediam.recognition.squeeze` are.
@@ -209,9 +213,9 @@ class ArcTransferFunction(TransferFunction):
             s, e = next((r["start"], r["end"]) for r in self.mechanics)
             raise PlateauError(f"the part's diameter function is flat on [{s:.6g}, {e:.6g}] (both jaws on arcs about "
                                "one centre), short of the whole circle: squeezed there the part rests at any of a "
-                               "continuum of orientations, so it has no finite set of stable orientations; the "
-                               "graph, the planners and the verifier take parts without plateaus and curves of "
-                               "constant width")
+                               "continuum of orientations, so it has no finite set of stable orientations (the "
+                               "graph, the planners and the verifier take it as orientation sets; what needs "
+                               "finitely many states, such as orienting it, does not)")
 
     @property
     def boundaries(self) -> np.ndarray:

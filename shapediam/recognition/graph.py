@@ -16,7 +16,15 @@ points over ``x`` in ``[0, pi)`` with the target vertex of each step.
 
 The resolving set ``R(e)`` of an edge is the set of ``x`` where the two
 normalised sensor functions differ by more than the threshold, an exact
-:class:`IntervalSet` of half-open intervals (steps are left-closed).
+:class:`~shapediam.recognition.angle_sets.IntervalSet` of half-open intervals
+(steps are left-closed).
+
+Two concepts built on the graph have modules of their own, and their names
+are re-exported here (the same objects): sets of grasp angles
+(:mod:`shapediam.recognition.angle_sets`: ``IntervalSet`` and the atoms of a
+set of break points) and the good partitions of Lemma 8 and Fig. 11
+(:mod:`shapediam.recognition.good_partitions`: ``GoodPartitionTable``,
+``group_by_threshold``).
 
 References
 ----------
@@ -36,6 +44,9 @@ import numpy as np
 from shapediam.errors import InvalidInputError
 from shapediam.io import Part
 from shapediam.geometry.polygon import Polygon
+from shapediam.recognition.angle_sets import IntervalSet, atom_interval, atom_mids, split_wrap
+from shapediam.recognition.good_partitions import GoodPartitionTable, group_by_threshold
+from shapediam.recognition.graph_plateaus import NoSteps, stable_vertices
 from shapediam.recognition.squeeze import TransferFunction, transfer_function
 from shapediam.tolerance import ANGLE_TOL, length_tol
 
@@ -59,124 +70,8 @@ MERGE_BYTES_PER_POINT = 160
 RESULT_BYTES_PER_PAIR = 200
 """Bytes an empty or one-interval :class:`IntervalSet` result takes, with its list slot and cache entry."""
 
-
-# ---------------------------------------------------------------------------
-# Interval sets on [0, pi)
-# ---------------------------------------------------------------------------
-class IntervalSet:
-    """A finite union of disjoint half-open intervals ``[a, b)`` in ``[0, pi)``.
-
-    Immutable. Intervals are kept sorted and merged (touching intervals are
-    joined). Orientations are cyclic: an interval ending at pi and one starting
-    at 0 are one *run* (:meth:`runs`), though stored apart.
-
-    Parameters
-    ----------
-    intervals : iterable of (a, b)
-        With ``0 <= a < b <= pi``; empty or reversed pairs are dropped.
-    """
-
-    __slots__ = ("_iv",)
-
-    def __init__(self, intervals=()):
-        iv = sorted((float(a), float(b)) for a, b in intervals if b > a)
-        merged: list[list[float]] = []
-        for a, b in iv:
-            a, b = max(a, 0.0), min(b, PI)
-            if b <= a:
-                continue
-            if merged and a <= merged[-1][1]:
-                merged[-1][1] = max(merged[-1][1], b)
-            else:
-                merged.append([a, b])
-        self._iv = tuple((a, b) for a, b in merged)
-
-    @classmethod
-    def _from_disjoint(cls, intervals: tuple) -> "IntervalSet":
-        """From sorted, disjoint, non-touching ``(a, b)`` already in ``[0, pi]``."""
-        r = object.__new__(cls)
-        r._iv = intervals
-        return r
-
-    @classmethod
-    def full(cls) -> "IntervalSet":
-        return cls([(0.0, PI)])
-
-    @property
-    def intervals(self) -> tuple[tuple[float, float], ...]:
-        return self._iv
-
-    def __iter__(self):
-        return iter(self._iv)
-
-    def __len__(self) -> int:
-        return len(self._iv)
-
-    def __bool__(self) -> bool:
-        return bool(self._iv)
-
-    @property
-    def is_empty(self) -> bool:
-        return not self._iv
-
-    def __eq__(self, other) -> bool:
-        return isinstance(other, IntervalSet) and self._iv == other._iv
-
-    def __hash__(self) -> int:
-        return hash(self._iv)
-
-    def __contains__(self, x) -> bool:
-        x = float(np.remainder(x, PI))
-        return any(a <= x < b for a, b in self._iv)
-
-    def __or__(self, other: "IntervalSet") -> "IntervalSet":
-        return IntervalSet(self._iv + other._iv)
-
-    def __and__(self, other: "IntervalSet") -> "IntervalSet":
-        out, i, j = [], 0, 0
-        A, B = self._iv, other._iv
-        while i < len(A) and j < len(B):
-            a, b = max(A[i][0], B[j][0]), min(A[i][1], B[j][1])
-            if b > a:
-                out.append((a, b))
-            if A[i][1] < B[j][1]:
-                i += 1
-            else:
-                j += 1
-        return IntervalSet(out)
-
-    def complement(self) -> "IntervalSet":
-        out, prev = [], 0.0
-        for a, b in self._iv:
-            if a > prev:
-                out.append((prev, a))
-            prev = b
-        if prev < PI:
-            out.append((prev, PI))
-        return IntervalSet(out)
-
-    @property
-    def measure(self) -> float:
-        return float(sum(b - a for a, b in self._iv))
-
-    @property
-    def endpoints(self) -> list[float]:
-        return [p for ab in self._iv for p in ab]
-
-    def runs(self) -> list[tuple[float, float]]:
-        """Maximal cyclic runs ``(a, b)``; a run through 0 has ``b > pi``."""
-        iv = list(self._iv)
-        if len(iv) >= 2 and iv[0][0] == 0.0 and iv[-1][1] == PI:
-            first = iv.pop(0)
-            iv[-1] = (iv[-1][0], PI + first[1])
-        return iv
-
-    def __repr__(self) -> str:
-        inner = ", ".join(f"[{a:.6g}, {b:.6g})" for a, b in self._iv)
-        return f"IntervalSet({inner})"
-
-    def to_list(self) -> list[list[float]]:
-        return [[a, b] for a, b in self._iv]
+# The names these helpers had when they lived here: the planners and tests import them from this module.
+_atom_mids, _atom_interval, _split_wrap = atom_mids, atom_interval, split_wrap
 
 
 # ---------------------------------------------------------------------------
@@ -188,6 +83,9 @@ class Vertex:
 
     ``id`` indexes :attr:`StableDiameterGraph.vertices`; ``step`` is the index
     of the step of the part's transfer function whose fixed point is ``phi``.
+    ``span`` is None but for a plateau of a part with a partial plateau: the
+    orientations ``(start, end)`` it covers, ``phi`` its start
+    (:mod:`shapediam.recognition.graph_plateaus`).
     """
 
     id: int
@@ -196,6 +94,7 @@ class Vertex:
     step: int
     phi: float
     diameter: float
+    span: tuple[float, float] | None = None
 
 
 def as_library(parts) -> tuple[tuple[str, ...], tuple[Polygon, ...]]:
@@ -250,8 +149,8 @@ class PartLibrary:
         verts, offsets = [], []
         for pi_, (name, tf) in enumerate(zip(self.names, self.transfer)):
             offsets.append(len(verts))
-            for j, (z, dz) in enumerate(zip(tf.fixed_points, tf.step_diameters)):
-                verts.append(Vertex(len(verts), name, pi_, j, float(z), float(dz)))
+            for j, (z, dz, span) in enumerate(stable_vertices(tf)):  # plateaus: graph_plateaus (issue 12)
+                verts.append(Vertex(len(verts), name, pi_, j, float(z), float(dz), span))
         self.vertices = tuple(verts)
         self.offsets = tuple(offsets)
         self.scale = float(max(P.size for P in self.polygons))
@@ -259,7 +158,8 @@ class PartLibrary:
         self._diam.setflags(write=False)
         self._part_of = np.array([v.part_index for v in verts])
         self._part_of.setflags(write=False)
-        self._norm = [self._normalised(v) for v in verts]
+        self._norm = [NoSteps(v.part) if getattr(self.transfer[v.part_index], "kind", "") == "plateaus"
+                      else self._normalised(v) for v in verts]
 
     @property
     def n(self) -> int:
@@ -490,53 +390,12 @@ class PartLibrary:
     def max_difference(self, u: int, v: int) -> tuple[float, IntervalSet]:
         """Largest ``|sigma_u^(phi_u) - sigma_v^(phi_v)|`` and where it is reached."""
         bps = self.atoms([u, v])
-        mids = _atom_mids(bps)
+        mids = atom_mids(bps)
         tab = self.migrate_table([u, v], mids)
         diff = np.abs(self._diam[tab[0]] - self._diam[tab[1]])
         best = float(diff.max())
-        where = [_atom_interval(bps, k) for k in np.flatnonzero(diff == best)]
-        return best, IntervalSet(_split_wrap(where))
-
-
-def _atom_mids(bps: np.ndarray) -> np.ndarray:
-    """Midpoints of the cyclic atoms ``[bps[k], bps[k+1])`` (last wraps)."""
-    if len(bps) == 0:
-        return np.array([PI / 2])
-    nxt = np.append(bps[1:], bps[0] + PI)
-    return np.remainder((bps + nxt) / 2, PI)
-
-
-def _atom_interval(bps: np.ndarray, k: int) -> tuple[float, float]:
-    a = float(bps[k])
-    b = float(bps[k + 1]) if k + 1 < len(bps) else float(bps[0]) + PI
-    return a, b
-
-
-def _split_wrap(ivs):
-    out = []
-    for a, b in ivs:
-        if b > PI:
-            out.append((a, PI))
-            out.append((0.0, b - PI))
-        else:
-            out.append((a, b))
-    return out
-
-
-def group_by_threshold(values, threshold: float) -> np.ndarray:
-    """Connected components of "within threshold" on sorted values.
-
-    Returns an integer label per value, labels increasing with the value.
-    Sorting then cutting every gap larger than the threshold gives the
-    components in O(k log k).
-    """
-    values = np.asarray(values, float)
-    order = np.argsort(values, kind="stable")
-    gaps = np.diff(values[order]) > threshold
-    lab_sorted = np.concatenate([[0], np.cumsum(gaps)])
-    out = np.empty(len(values), int)
-    out[order] = lab_sorted
-    return out
+        where = [atom_interval(bps, k) for k in np.flatnonzero(diff == best)]
+        return best, IntervalSet(split_wrap(where))
 
 
 # ---------------------------------------------------------------------------
@@ -717,119 +576,6 @@ def stable_diameter_graph(parts, eps: float, factor: float = 1.0) -> StableDiame
         reading model of docs/formats.md).
     """
     return StableDiameterGraph(parts, eps, factor)
-
-
-# ---------------------------------------------------------------------------
-# Good partitions (Lemma 8, Fig. 11)
-# ---------------------------------------------------------------------------
-class GoodPartitionTable:
-    """Rows: distinct partitions generated by grasps, with their generators.
-
-    For each vertex set S (a maximal clique, or every component when ``vs`` is
-    None), the break points of the normalised transfer functions of S cut
-    ``[0, pi)`` into atoms; every ``x`` in one atom moves every vertex the
-    same way, so the partition it generates is constant there. These atoms
-    are the open intervals between consecutive points of Lemma 8's set A
-    (with the points themselves: steps are left-closed). A row is kept when
-    it has at least two blocks. Columns are all n vertices; a vertex outside
-    S has no label in that row.
-
-    With ``margin > 0`` (pass ``BOUNDARY_MARGIN`` from the tolerance policy)
-    only atoms wider than ``2 * margin`` generate rows: a grasp that must
-    stay ``margin`` from every step boundary cannot realise a partition
-    generated only by a hair between nearly coincident boundaries, so such
-    a partition is dropped (counted in :attr:`n_dropped`) and every row's
-    ``x`` (the middle of its widest generator) is at least ``margin`` from
-    every boundary of S. The default ``margin=0`` keeps every atom, as
-    Lemma 8 does with exact angles; each row's ``"clearance"`` (the distance
-    from ``x`` to the nearest boundary) tells the two apart.
-
-    Attributes
-    ----------
-    rows : list of dict
-        ``{"set": sorted ids, "labels": {vertex: block label}, "generators":
-        [(a, b), ...] atoms generating it, "x": a grasp angle in the largest}``.
-    n_atoms : int
-        Atoms examined, all sets together.
-    n_dropped : int
-        Distinct partitions generated only by atoms too narrow to grasp in.
-    """
-
-    def __init__(self, graph: StableDiameterGraph, vs=None, margin: float = 0.0):
-        if not (math.isfinite(margin) and margin >= 0):
-            raise InvalidInputError(f"margin must be a non-negative finite number, got {margin!r}")
-        self.graph = graph
-        self.margin = float(margin)
-        sets = [frozenset(vs)] if vs is not None else [c for c in graph.maximal_cliques if len(c) > 1]
-        self.rows = []
-        self.n_atoms = 0
-        self.n_dropped = 0
-        for S in sets:
-            self.rows.extend(self._rows_of(sorted(S)))
-
-    def _rows_of(self, S):
-        lib = self.graph.library
-        bps = lib.atoms(S)
-        mids = _atom_mids(bps)
-        self.n_atoms += len(mids)
-        tab = lib.migrate_table(S, mids)
-        diam = lib.diameters[tab]
-        rows: dict[tuple, dict] = {}
-        narrow: set[tuple] = set()
-        for k in range(len(mids)):
-            lab = group_by_threshold(diam[:, k], self.graph.join_threshold)
-            if lab.max() == 0:
-                continue
-            key = _canonical(lab)
-            iv = _atom_interval(bps, k) if len(bps) else (0.0, PI)
-            if self.margin > 0 and iv[1] - iv[0] <= 2 * self.margin:
-                narrow.add(key)
-                continue
-            row = rows.get(key)
-            if row is None:
-                rows[key] = {"set": list(S), "labels": dict(zip(S, key)), "generators": [iv]}
-            else:
-                row["generators"].append(iv)
-        self.n_dropped += len(narrow - set(rows))
-        out = []
-        for row in rows.values():
-            a, b = max(row["generators"], key=lambda ab: ab[1] - ab[0])
-            row["x"] = float(np.remainder((a + b) / 2, PI))
-            row["clearance"] = float((b - a) / 2)
-            out.append(row)
-        return out
-
-    def __len__(self) -> int:
-        return len(self.rows)
-
-    def restricted(self, sub) -> list[dict]:
-        """Rows still partitioning the subset ``sub`` (second part of Lemma 8)."""
-        sub = set(sub)
-        out = []
-        for row in self.rows:
-            if not sub <= set(row["set"]):
-                continue
-            labs = {row["labels"][v] for v in sub}
-            if len(labs) >= 2:
-                out.append(row)
-        return out
-
-    def as_table(self) -> list[dict]:
-        """Rows in Fig. 11's layout: one column per vertex, blank outside the set."""
-        cols = [f"v{v.id + 1}" for v in self.graph.vertices]
-        out = []
-        for r, row in enumerate(self.rows):
-            rec = {"row": r + 1, "x (deg)": math.degrees(row["x"]), "generators": len(row["generators"])}
-            for v, c in zip(self.graph.vertices, cols):
-                rec[c] = chr(ord("a") + row["labels"][v.id]) if v.id in row["labels"] else ""
-            out.append(rec)
-        return out
-
-
-def _canonical(lab) -> tuple[int, ...]:
-    """Relabel blocks in order of first appearance (labels are names only)."""
-    seen: dict[int, int] = {}
-    return tuple(seen.setdefault(int(l), len(seen)) for l in lab)
 
 
 def distinct_values(values, scale: float) -> list[float]:

@@ -27,6 +27,20 @@ and may not list any. docs/formats.md defines a plan's correctness by the names 
 leaves reach, so ``correct`` keeps that meaning and wrong orientation claims
 are reported apart (``orientations_correct``, ``orientation_failures``);
 ``shapediam verify`` exits 1 on either.
+
+Generalized parts (Rao & Goldberg, Section 4; :mod:`.arc_squeeze`): a curve
+of constant width is one representative step with no boundary, so it adds
+nothing to ``rotation_margin`` (with no boundary anywhere the margin is the
+full range, pi / 2). A part with a *partial* plateau is accepted too: squeezed
+there it does not turn, so its orientation is a set, walked exactly with
+:mod:`.intervals` (the first squeeze sends it to every resting point and
+plateau, each grasp rotates the set, widened by the rotation error, and
+squeezes it; every image reads one diameter, branched on as above). Its
+margin is the distance from the rotated set's ends to the nearest piece
+start, its mean path length weighs each set by the initial orientations it
+holds, and a leaf naming it beside another part needs the two
+sigma-equivalent for some pair of stable orientations, continua included
+(:func:`.intervals.sigma_equivalent`).
 """
 
 from __future__ import annotations
@@ -40,8 +54,11 @@ import numpy as np
 from shapediam.budget import Budget, as_budget
 from shapediam.checks import flag, instance, integer, nonnegative, positive
 from shapediam.errors import InvalidInputError
-from shapediam.recognition.graph import PartLibrary
+from shapediam.recognition.arc_squeeze import PlateauError
+from shapediam.recognition.graph import PartLibrary, as_library
+from shapediam.recognition.intervals import Atom, grasp, overlaps, pieces, sigma_equivalent
 from shapediam.recognition.plan import GraspNode, Leaf, Plan
+from shapediam.recognition.squeeze import transfer_function
 from shapediam.tolerance import ANGLE_TOL, BOUNDARY_MARGIN, orientations_close
 
 __all__ = ["VerificationReport", "Failure", "verify_plan", "reading_branches", "noise_tolerance", "rotation_tolerance"]
@@ -151,6 +168,108 @@ def reading_branches(node: GraspNode, diameter: float, eps: float) -> list[int]:
     return _Cells(node).branches(diameter, eps)
 
 
+def _partial_plateau(tf) -> bool:
+    """A part whose diameter function is flat short of the whole circle: no finite steps."""
+    return getattr(tf, "kind", "steps") == "plateaus"
+
+
+class _PlateauLibrary:
+    """What the verifier needs of a :class:`PartLibrary` (names, polygons, transfer, scale), for parts the
+    finite-state library refuses (a partial plateau: :class:`~shapediam.recognition.arc_squeeze.PlateauError`)."""
+
+    def __init__(self, parts):
+        self.names, self.polygons = as_library(parts)
+        self.transfer = tuple(transfer_function(P) for P in self.polygons)
+        self.scale = float(max(P.size for P in self.polygons))
+
+
+def _library(parts):
+    try:
+        return PartLibrary(parts)
+    except PlateauError:
+        return _PlateauLibrary(parts)
+
+
+def _gap(starts, x: float) -> float:
+    """Distance from orientation ``x`` to the nearest of ``starts`` modulo pi (``inf`` without any)."""
+    if not len(starts):
+        return math.inf
+    return float(np.min(np.abs(np.remainder(np.asarray(starts) - x + PI / 2, PI) - PI / 2)))
+
+
+def _plateau_walk(tf, root, rotation_error, eps, walks, visited, at_leaf, fail, margin, regrasped, verdict_only,
+                  tick):
+    """Walk a plan for one part with a partial plateau, its orientation a set (:mod:`.intervals`).
+
+    The first squeeze sends the unknown orientation to every piece's image
+    (a resting point or the plateau itself); each later grasp rotates the
+    set and squeezes it (:func:`~shapediam.recognition.intervals.grasp`, the
+    rotation error as ``delta``, pieces within ``BOUNDARY_TIE`` of an end met
+    on both sides); every image atom reads one diameter, branched on as
+    :func:`reading_branches` says. Exact as the step walk is: the sets are the
+    exact images, up to measure-zero plateau ends. The margin is the distance
+    from the rotated set's ends to the nearest piece start.
+    """
+    starts, flat, z, r = pieces(tf)
+    tfs = [tf]
+
+    def walk(node, atom, trace, interval, depth):
+        tick()
+        if isinstance(node, Leaf):
+            at_leaf(node, atom, trace, interval, depth)
+            return
+        regrasped[0] = True
+        margin[0] = min(margin[0], _gap(starts, atom.lo + node.grasp), _gap(starts, atom.hi + node.grasp))
+        for a2, D in grasp(tfs, [atom], node.grasp, rotation_error):
+            after(node, a2, D, trace, interval, depth + 1)
+
+    def after(node, atom, D, trace, interval, depth):
+        for i in walks.branches(node, D, eps):
+            child = node.branches[i][1]
+            key = (id(child), atom.lo, atom.hi) if verdict_only else (id(child), atom.lo, atom.hi, depth)
+            if key in visited:
+                continue
+            visited.add(key)
+            if verdict_only:
+                walk(child, atom, trace, interval, depth)
+                continue
+            step = {"grasp": float(node.grasp), "phi": atom.lo, "diameter": D, "branch": float(node.branches[i][0])}
+            if not atom.is_point:
+                step["phi_interval"] = [atom.lo, atom.hi]
+            walk(child, atom, trace + [step], interval, depth)
+
+    ends = np.append(starts[1:], starts[0] + PI)
+    for a, b, f, zz, rr in zip(starts, ends, flat, z, r):
+        lo = float(np.remainder(a - root.grasp, PI))
+        after(root, Atom(0, a, b) if f else Atom(0, zz, zz), float(rr), [], (lo, lo + float(b - a)), 1)
+
+
+def _noise_free_mean(root: GraspNode, tf) -> float:
+    """Mean noise-free path length over a uniform initial orientation, for a part with a partial plateau.
+
+    Each set carries the measure of the initial orientations it holds: an
+    interval is a translate of initial orientations (the identity on
+    plateaus), so its pieces split that measure by overlap length; a point
+    passes its whole measure to the one piece it lies in.
+    """
+    starts, flat, z, r = pieces(tf)
+    ends = np.append(starts[1:], starts[0] + PI)
+    stack = [(root, (float(a), float(b)) if f else (float(zz), float(zz)), float(b - a), float(rr), 1)
+             for a, b, f, zz, rr in zip(starts, ends, flat, z, r)]
+    total = 0.0
+    while stack:
+        node, (lo, hi), w, D, k = stack.pop()
+        nxt = node.choose(D)
+        if isinstance(nxt, Leaf):
+            total += w * k
+            continue
+        for lo2, hi2, D2, length in overlaps(tf, lo + nxt.grasp, hi + nxt.grasp):
+            share = w if hi == lo else w * length / (hi - lo)
+            if share > 0:
+                stack.append((nxt, (lo2, hi2), share, D2, k + 1))
+    return total / PI
+
+
 class _Failed(Exception):
     """A verdict-only walk met a failure: the plan is not correct."""
 
@@ -195,9 +314,11 @@ class _Walks:
 
     def __init__(self, lib: PartLibrary):
         self.lib = lib
-        self.z = [tf.fixed_points.tolist() for tf in lib.transfer]
-        self.d = [tf.step_diameters.tolist() for tf in lib.transfer]
-        self.w = [(tf.step_ends - tf.boundaries).tolist() for tf in lib.transfer]
+        # Parts with a partial plateau have no finite steps: walked with atoms (_plateau_walk), None here.
+        steps = [None if _partial_plateau(tf) else tf for tf in lib.transfer]
+        self.z = [None if tf is None else tf.fixed_points.tolist() for tf in steps]
+        self.d = [None if tf is None else tf.step_diameters.tolist() for tf in steps]
+        self.w = [None if tf is None else (tf.step_ends - tf.boundaries).tolist() for tf in steps]
         self._step: list[dict] = [{} for _ in lib.transfer]
         self._cells: dict[int, tuple] = {}
         self._branches: dict[tuple, list[int]] = {}
@@ -255,7 +376,8 @@ def verify_plan(parts, plan: Plan, eps: float | None = None, max_failures: int =
     Parameters
     ----------
     parts : list of Part or (name, polygon) pairs, or a PartLibrary
-        Must include every part the plan names.
+        Must include every part the plan names; generalized parts (arcs),
+        partial plateaus included, are walked as the module docstring says.
     plan : Plan
     eps : float, optional
         Sensor error bound; default the plan's own ``eps``.
@@ -310,7 +432,7 @@ def _verify(parts, plan: Plan, eps: float, max_failures: int, check_shared: bool
     stop at the first failure, and build no traces or path lengths; only
     ``correct`` of the report is meaningful.
     """
-    lib = parts if isinstance(parts, PartLibrary) else PartLibrary(parts)
+    lib = parts if isinstance(parts, (PartLibrary, _PlateauLibrary)) else _library(parts)
     index = {n: i for i, n in enumerate(lib.names)}
     missing = [p for p in plan.parts if p not in index]
     if missing:
@@ -322,6 +444,7 @@ def _verify(parts, plan: Plan, eps: float, max_failures: int, check_shared: bool
     bud = as_budget(budget, time_limit, "verify time limit")
     rep = VerificationReport(correct=True, eps=eps)
     margin = [math.inf]
+    regrasped = [False]  # some grasp after the first was made (a margin is then defined)
     shared: set[tuple[str, ...]] = set()
     mean_parts = []
 
@@ -331,6 +454,8 @@ def _verify(parts, plan: Plan, eps: float, max_failures: int, check_shared: bool
         p = index[name]
         tf = lib.transfer[p]
         zs, ds = walks.z[p], walks.d[p]
+        # A curve of constant width has no step boundary (its one step [0, pi) is a representative): no margin.
+        bounded = getattr(tf, "kind", "steps") != "constant"
 
         def fail(interval, trace, reached, reason):
             if verdict_only:
@@ -343,32 +468,43 @@ def _verify(parts, plan: Plan, eps: float, max_failures: int, check_shared: bool
         def walk(node, phi, trace, interval, depth):
             bud.tick(part_no + 1, len(plan.parts), "verifying the plan (part)")
             if isinstance(node, Leaf):
-                rep.n_paths += 1
-                rep.max_grasps = max(rep.max_grasps, depth)
-                if len(node.parts) > 1:
-                    shared.add(tuple(sorted(node.parts)))
-                if name not in node.parts:
-                    fail(interval, trace, node.parts, "wrong leaf")
-                elif node.orientations is not None:
-                    listed = [o for p_, o in node.orientations if p_ == name]
-                    reason = None
-                    if phi is None:
-                        reason = "leaf lists orientations but no grasp was made: the orientation is unknown"
-                    elif not any(orientations_close(phi, o) for o in listed):
-                        reason = f"final orientation {phi!r} of {name!r} is not among the leaf's orientations {listed}"
-                    if reason is not None:
-                        rep.orientations_correct = False
-                        if len(rep.orientation_failures) < max_failures:
-                            rep.orientation_failures.append(
-                                Failure(name, interval, tuple(trace), tuple(node.parts), reason))
-                    elif rep.orientations_correct is None:
-                        rep.orientations_correct = True
+                at_leaf(node, phi, trace, interval, depth)
                 return
             theta = phi + node.grasp
             s, t = walks.step(p, theta)
-            margin[0] = min(margin[0], t, walks.w[p][s] - t)
+            regrasped[0] = True
+            if bounded:
+                margin[0] = min(margin[0], t, walks.w[p][s] - t)
             for s2 in walks.window(p, s, t, max(rotation_error, BOUNDARY_TIE)):
                 walk_after(node, s2, trace, interval, depth + 1)
+
+        def at_leaf(node, phi, trace, interval, depth):
+            # phi: the final orientation, None (no grasp made) or an Atom (a set of orientations, _plateau_walk)
+            rep.n_paths += 1
+            rep.max_grasps = max(rep.max_grasps, depth)
+            if len(node.parts) > 1:
+                shared.add(tuple(sorted(node.parts)))
+            if name not in node.parts:
+                fail(interval, trace, node.parts, "wrong leaf")
+            elif node.orientations is not None:
+                listed = [o for p_, o in node.orientations if p_ == name]
+                reason = None
+                if isinstance(phi, Atom) and phi.width <= ANGLE_TOL:
+                    phi = phi.lo
+                if phi is None:
+                    reason = "leaf lists orientations but no grasp was made: the orientation is unknown"
+                elif isinstance(phi, Atom):
+                    reason = (f"final orientation of {name!r} is known only to lie in [{phi.lo!r}, {phi.hi!r}] "
+                              f"(squeezed on a plateau), not among the leaf's orientations {listed}")
+                elif not any(orientations_close(phi, o) for o in listed):
+                    reason = f"final orientation {phi!r} of {name!r} is not among the leaf's orientations {listed}"
+                if reason is not None:
+                    rep.orientations_correct = False
+                    if len(rep.orientation_failures) < max_failures:
+                        rep.orientation_failures.append(
+                            Failure(name, interval, tuple(trace), tuple(node.parts), reason))
+                elif rep.orientations_correct is None:
+                    rep.orientations_correct = True
 
         def walk_after(node, s, trace, interval, depth):
             z, D = zs[s], ds[s]
@@ -389,6 +525,16 @@ def _verify(parts, plan: Plan, eps: float, max_failures: int, check_shared: bool
 
         visited: set = set()
         root = plan.root
+        if zs is None and not isinstance(root, Leaf):  # a partial plateau: orientations are sets (atoms)
+            try:
+                _plateau_walk(tf, root, rotation_error, eps, walks, visited, at_leaf, fail, margin, regrasped,
+                              verdict_only, lambda: bud.tick(part_no + 1, len(plan.parts), "verifying the plan (part)"))
+            except _Failed:
+                rep.correct = False
+                return rep
+            if not verdict_only:
+                mean_parts.append(_noise_free_mean(root, tf))
+            continue
         if isinstance(root, Leaf):
             try:
                 walk(root, None, [], (0.0, PI), 0)
@@ -412,7 +558,8 @@ def _verify(parts, plan: Plan, eps: float, max_failures: int, check_shared: bool
         mean_parts.append(sum(w * k for w, k in lengths) / PI)
 
     rep.mean_grasps = float(np.mean(mean_parts))
-    rep.rotation_margin = None if margin[0] == math.inf else float(margin[0])
+    # No boundary anywhere (curves of constant width): every error, the full range pi / 2.
+    rep.rotation_margin = None if not regrasped[0] else PI / 2 if margin[0] == math.inf else float(margin[0])
     rep.shared_leaves = sorted(shared)
     rep.hull_used = [n for n, P in zip(lib.names, lib.polygons) if P.hull_used]
     if check_shared and shared:
@@ -465,7 +612,7 @@ def rotation_tolerance(parts, plan: Plan, eps: float | None = None, rel: float =
     """
     instance("plan", plan, Plan)
     rel = positive("rel", rel)
-    lib = parts if isinstance(parts, PartLibrary) else PartLibrary(parts)
+    lib = parts if isinstance(parts, (PartLibrary, _PlateauLibrary)) else _library(parts)
     bud = as_budget(budget, time_limit, "verify time limit")
 
     walks = _Walks(lib)
@@ -505,6 +652,12 @@ def _check_shared(lib, index, shared, eps, rep, fail_cls, max_failures):
 
 
 def _sigma_equivalent_somewhere(lib: PartLibrary, pa: int, pb: int, threshold: float) -> bool:
+    ta, tb = lib.transfer[pa], lib.transfer[pb]
+    if _partial_plateau(ta) or _partial_plateau(tb):  # continua of stable orientations: searched by shift
+        return sigma_equivalent(ta, tb, threshold)
+    if not isinstance(lib, PartLibrary):  # the two parts alone have finite states: the library's own test
+        two = PartLibrary([(lib.names[pa], lib.polygons[pa]), (lib.names[pb], lib.polygons[pb])])
+        return _sigma_equivalent_somewhere(two, 0, 1, threshold)
     va = range(lib.offsets[pa], lib.offsets[pa] + lib.transfer[pa].n_steps)
     vb = range(lib.offsets[pb], lib.offsets[pb] + lib.transfer[pb].n_steps)
     return any(not lib.resolving_set(u, v, threshold) for u in va for v in vb
@@ -522,7 +675,7 @@ def noise_tolerance(parts, plan: Plan, rel: float = NOISE_RESOLUTION, time_limit
     """
     instance("plan", plan, Plan)
     rel = positive("rel", rel)
-    lib = parts if isinstance(parts, PartLibrary) else PartLibrary(parts)
+    lib = parts if isinstance(parts, (PartLibrary, _PlateauLibrary)) else _library(parts)
     bud = as_budget(budget, time_limit, "verify time limit")
 
     walks = _Walks(lib)

@@ -4,7 +4,7 @@ The schemas (``parts.json``, ``function.json``, ``plan.json``,
 ``segments.json`` in this package) describe the structure of each file:
 which keys exist, which are required, and the types of their values. The
 readers (:func:`shapediam.io.parse_parts`, :func:`shapediam.recognition.plan.plan_from_json`,
-:func:`shapediam.shape.validity.parse_function`,
+:func:`shapediam.geometry.functions.parse_function`,
 :func:`shapediam.shape.segments.parse_segments`) check a file against its schema
 first and then check what a schema cannot say (distinct names, geometry,
 coverage of ``[0, pi)``). ``docs/formats.md`` documents every format.

@@ -26,7 +26,7 @@ import numpy as np
 from shapediam.errors import InvalidDiameterFunctionError, InvalidInputError
 from shapediam.geometry.polygon import Polygon, is_strictly_convex_ccw
 from shapediam.tolerance import ANGLE_TOL, length_tol, mod_2pi, mod_pi
-from shapediam.shape.validity import PiecewiseSinusoid, _as_function, _direction, _normal, _ro
+from shapediam.geometry.functions import PiecewiseSinusoid, _as_function, _direction, _normal, _ro
 
 __all__ = [
     "polygon_from_slope_jumps",

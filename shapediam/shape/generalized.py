@@ -49,6 +49,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -170,12 +171,15 @@ class ArcSinusoid:
         dleft = np.sum(self.vectors[prev] * da, axis=1)
         return left, right, dleft, dright
 
-    @property
+    # Cached: _atoms reads one slope jump per piece, and recomputing all of them each time was
+    # quadratic in the number of pieces (the arrays are read-only, the attributes set once).
+    @cached_property
     def value_jumps(self) -> np.ndarray:
+        """``f(phi_j+) - f(phi_j-)``: 0 for a width function, ``(B,)``."""
         left, right, _, _ = self._sides()
         return _ro(right - left)
 
-    @property
+    @cached_property
     def slope_jumps(self) -> np.ndarray:
         """``f'(phi_j+) - f'(phi_j-)``: the point masses of ``f + f''``, ``(B,)``."""
         _, _, dl, dr = self._sides()
@@ -325,7 +329,8 @@ def validate_generalized(f) -> GeneralizedValidity:
         if cj < -f.tol:
             reasons.append(f"f + f'' has negative density {_fmt(cj)} on [{_fmt(s)}, {_fmt(e)}): radii of curvature "
                            "cannot be negative")
-    closure = abs(f.closure_moment()) / f.scale
+    # The zero function has scale 0 (its moment is 0 too); it is already refused as not positive.
+    closure = abs(f.closure_moment()) / f.scale if f.scale > 0 else 0.0
     if not reasons and closure > 8 * ANGLE_TOL * len(f.breakpoints):
         reasons.append(f"the closure moment int (f + f'') e^(i phi) is {_fmt(closure)} (relative), not 0")
     if reasons:
@@ -365,8 +370,9 @@ def _atoms(f: ArcSinusoid, split: int = 1):
     ``c``, cut into ``split`` equal sub-arcs.
     """
     out = []
-    for s, e, _, c in f.pi_pieces():
-        J = float(f.slope_jumps[int(f.piece_index(s))])
+    sj = f.slope_jumps
+    for j, (s, e, _, c) in enumerate(f.pi_pieces()):  # pi_pieces are the first pieces, in order
+        J = float(sj[j])
         if J > f.tol:
             out.append(("segment", s + PI / 2, 0.0, J))
         if c > f.tol:

@@ -133,3 +133,48 @@ def test_the_documented_generalized_examples_read_and_agree(capsys, tmp_path):
     for rec, p in zip(real, parts):
         d = generalized_diameter_function(GeneralizedPolygon(p.vertices, p.bulges))
         assert np.allclose([q["c"] for q in rec["pieces"]], d.pieces[:, 4])
+
+
+# -- review of issue 12: nearly flat arcs, the zero function, the refusal message ------------------
+def _tiny(tmp_path, b):
+    f = tmp_path / "tiny.json"
+    f.write_text(json.dumps({"parts": [{"name": "t", "vertices": [[0, 0], [1, 0], [0.5, 0.866]], "bulges": [0, b, 0]},
+                                       {"name": "square", "vertices": shapes.UNIT_SQUARE}]}))
+    return str(f)
+
+
+@pytest.mark.parametrize("b", [1e-12, 1e-320])
+def test_diameter_plan_verify_read_a_cad_bulge_below_tolerance_as_a_straight_edge(tmp_path, capsys, b):
+    f = _tiny(tmp_path, b)
+    code, out, err = run(["diameter", f], capsys)
+    assert code == 0 and err == ""
+    rec = json.loads(out)[0]
+    assert rec["perimeters"] == pytest.approx([1.0, 0.99997799975799, 0.99997799975799])
+    plan = tmp_path / "plan.json"
+    code, _, err = run(["plan", f, "--eps", "0.05", "-o", str(plan)], capsys)
+    assert code == 0 and "Warning" not in err
+    code, out, err = run(["verify", f, str(plan), "--no-tolerances"], capsys)
+    assert code == 0 and "Warning" not in err
+
+
+def test_a_bulge_too_flat_to_compute_is_one_line_naming_the_part_and_edge(tmp_path, capsys):
+    code, _, err = run(["diameter", _tiny(tmp_path, 1e-8)], capsys)
+    assert code == 2 and len(err.strip().splitlines()) == 1
+    assert "part 't'" in err and "bulge 1 (edge 1 to 2)" in err and "write 0" in err
+
+
+def test_validate_the_zero_function_is_invalid_not_positive_not_a_crash(tmp_path, capsys):
+    f = tmp_path / "z.json"
+    f.write_text(json.dumps({"pieces": [{"start": 0, "end": math.pi, "l": 0, "alpha": 0, "c": 0}]}))
+    code, out, err = run(["validate", str(f)], capsys)
+    rec = json.loads(out)
+    assert code == 0 and err == "" and rec["valid"] is False and rec["closure"] == 0.0
+    assert any(r.startswith("not positive") for r in rec["reasons"])
+
+
+@pytest.mark.parametrize("cmd", [["minimal"], ["family", "-k", "2"]])
+def test_the_refusal_of_arcs_lists_every_command_that_reads_them(arcs_file, capsys, cmd):
+    code, _, err = run([*cmd, str(arcs_file)], capsys)
+    assert code == 2 and "not supported" in err
+    for c in ("diameter", "'plan'", "'verify'", "'orient'"):
+        assert c in err

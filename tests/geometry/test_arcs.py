@@ -1,6 +1,7 @@
 """Generalized polygons (issue 12): the part, its support function and its exact diameter function."""
 
 import math
+import re
 
 import numpy as np
 import pytest
@@ -180,3 +181,54 @@ def test_bench_arcs_sweep_runs_on_a_small_case():
     assert rows[0]["max_rel_error"] > rows[1]["max_rel_error"] > 0
     # Two half circles of 8 chords each: a regular 16-gon, whose width falls to 2 cos(pi / 16).
     assert rows[1]["max_rel_error"] == pytest.approx(2 * (1 - math.cos(math.pi / 16)), rel=1e-6)
+
+
+# -- review of issue 12: nearly flat arcs, bulge types, partial perimeters --------------------------
+TRI = [[0, 0], [1, 0], [0.5, 0.866]]
+
+
+@pytest.mark.parametrize("b", [1e-10, 1e-12, 1e-320, -1e-15])
+def test_a_bulge_whose_sagitta_is_below_the_length_tolerance_is_a_straight_edge(b):
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # no overflow warnings from the radius or the centre
+        g = GeneralizedPolygon(TRI, [0, b, 0])
+        d = generalized_diameter_function(g)
+    assert list(g.bulges) == [0, 0, 0] and not g.is_arc.any()
+    sharp = diameter_function(Polygon(TRI))
+    assert np.max(np.abs(d(GRID) - sharp(GRID))) <= length_tol(g.size)
+
+
+@pytest.mark.parametrize("b", [2.5e-9, 1e-8])
+def test_a_bulge_too_flat_to_compute_but_not_straight_is_refused_naming_the_edge(b):
+    with pytest.raises(GeometryError, match=r"bulge 1 \(edge 1 to 2\) .* nearly flat .* write 0"):
+        GeneralizedPolygon(TRI, [0, b, 0])
+
+
+def test_a_small_but_computable_bulge_stays_an_arc_within_tolerance_of_brute_force():
+    g = GeneralizedPolygon(TRI, [0, 1e-5, 0])
+    d = generalized_diameter_function(g)
+    assert g.is_arc[1]
+    assert np.max(np.abs(d(GRID) - arc_width_bruteforce(g, GRID))) <= length_tol(1.0)
+
+
+@pytest.mark.parametrize("bad, shown", [("a", "'a'"), (1j, "1j"), ("0.2", "'0.2'"), (True, "True"),
+                                        (None, "None")])
+def test_bulges_that_are_not_numbers_are_refused_as_in_a_parts_file(bad, shown):
+    from shapediam.errors import InvalidTypeError
+
+    with pytest.raises(InvalidTypeError, match=r"bulges\[0\] must be a number, got " + re.escape(shown)):
+        GeneralizedPolygon(TRI, [bad, 0, 0])
+    assert issubclass(InvalidTypeError, ShapediamError)
+
+
+@pytest.mark.parametrize("deg", [60, 130, 140, 155])
+def test_partial_perimeters_of_a_sector_are_never_negative(deg):
+    # These sectors' slope jumps came out as -8.9e-16 etc. by rounding: a sum of lengths is >= 0.
+    a = math.radians(deg)
+    g = GeneralizedPolygon([[0, 0], [1, 0], [math.cos(a), math.sin(a)]], [0, math.tan(a / 4), 0])
+    d = generalized_diameter_function(g)
+    assert np.all(d.slope_jumps >= 0) and all(p >= 0 for p in d.to_dict()["perimeters"])
+    # The segments' lengths (two radii, both 1) are still reported exactly where they are.
+    assert sum(d.slope_jumps) == pytest.approx(2.0)

@@ -103,10 +103,13 @@ def test_plateau_mechanics_and_identity(g, kind, left, right):
 def test_a_partial_plateau_has_no_finite_states_and_the_planners_say_so():
     with pytest.raises(PlateauError, match="continuum of orientations"):
         transfer_function(SECTOR).fixed_points
+    # The graph takes the plateau as a vertex (graph_plateaus) but has no migration for it; the planners plan
+    # over atom sets (planning.plateaus, tests/recognition/test_planning_plateaus.py).
+    lib = PartLibrary([("sector", SECTOR), ("disc", disc(1))])
     with pytest.raises(PlateauError):
-        PartLibrary([("sector", SECTOR), ("disc", disc(1))])
-    with pytest.raises(ShapediamError):
-        plan_parts([Part("sector", SECTOR), Part("disc", disc(1))], 0.01, "suboptimal")
+        lib.resolving_set(0, lib.n - 1, 0.02)
+    p = plan_parts([Part("sector", SECTOR), Part("disc", disc(1))], 0.01, "suboptimal")
+    assert p.extras["plateaus"]["mode"] == "greedy"
 
 
 @settings(max_examples=15, deadline=None)
@@ -221,7 +224,7 @@ def test_cli_plan_and_verify_read_bulges(tmp_path, capsys):
     code, text, err = _run(["verify", str(f), str(plan), "--no-tolerances"], capsys)
     rep = json.loads(text)
     assert code == 0 and rep["correct"] and ["disc", "reuleaux", "square"] in rep["shared_leaves"]
-    # A sector's partial plateau: exit 2, one line.
+    # A sector's partial plateau: planned over atom sets (tests/cli/test_cli_plan_plateaus.py).
     f.write_text(json.dumps({"parts": [{"name": "sector", **SECTOR.to_dict("sector")}, {"name": "disc", **shapes.DISC}]}))
     code, _, err = _run(["plan", str(f), "--eps", "0.01"], capsys)
-    assert code == 2 and "continuum of orientations" in err and len(err.strip().splitlines()) == 1
+    assert code == 0, err

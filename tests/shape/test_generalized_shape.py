@@ -177,3 +177,19 @@ def test_piece_records_parse_with_c_and_report_their_errors():
     with pytest.raises(InvalidInputError, match="gaps"):
         parse_generalized_function({"pieces": [{"start": 0, "end": 1, "l": 0, "alpha": 0, "c": 2},
                                                {"start": 1.5, "end": math.pi, "l": 0, "alpha": 0, "c": 2}]})
+
+
+def test_the_zero_function_is_not_positive_rather_than_a_division_by_zero():
+    f = ArcSinusoid.from_pieces([0.0], [math.pi], [0.0], [0.0], [0.0])
+    v = validate_generalized(f)
+    assert not v.valid and v.closure == 0.0 and v.part is None
+    assert [r for r in v.reasons if r.startswith("not positive: f(0) = 0")]
+    with pytest.raises(InvalidDiameterFunctionError, match="not positive"):
+        part_with_diameter_function(f)
+
+
+def test_slope_jumps_are_computed_once_and_read_only():
+    # _atoms reads one jump per piece: recomputing every jump each time made validate quadratic.
+    f = ArcSinusoid.from_function(generalized_diameter_function(_part(shapes.CURVED["filleted_square"])))
+    assert f.slope_jumps is f.slope_jumps and f.value_jumps is f.value_jumps
+    assert not f.slope_jumps.flags.writeable

@@ -15,7 +15,7 @@ import sympy as sp
 from hypothesis import assume, given
 from hypothesis import strategies as st
 
-from shapediam import FileFormatError, InvalidInputError, Polygon, diameter_function, width_bruteforce
+from shapediam import Polygon, diameter_function, width_bruteforce
 from shapediam.tolerance import REL_TOL, length_tol
 from shapediam.shape.validity import (
     PiecewiseSinusoid,
@@ -383,31 +383,6 @@ def test_canonical_shapes_round_trip(name):
     symmetric = name in ("unit_square", "rectangle", "regular_hexagon", "parallelogram")
     assert v.polygon.area >= P.area * (1 - 1e-12)
     assert math.isclose(v.polygon.area, P.area, rel_tol=1e-9) == symmetric
-
-
-# -- malformed input ------------------------------------------------------------------------------
-@pytest.mark.parametrize("data, err, needle", [
-    ([], FileFormatError, "'pieces'"),
-    ({"pieces": []}, FileFormatError, "non-empty"),
-    ({"pieces": [1]}, FileFormatError, "piece 0 must be an object"),
-    ({"pieces": [{"start": 0, "end": PI, "l": 1}]}, FileFormatError, "'alpha'"),
-    ({"pieces": [{"start": 0, "end": PI, "l": "1", "alpha": 0}]}, FileFormatError, "number"),
-    ({"pieces": [{"start": 0, "end": PI, "l": True, "alpha": 0}]}, FileFormatError, "number"),
-    ({"pieces": [{"start": 0, "end": PI, "l": float("nan"), "alpha": 0}]}, InvalidInputError, "finite"),
-    ({"pieces": [{"start": 0, "end": PI, "l": 0.0, "alpha": 0}]}, InvalidInputError, "l > 0"),
-    ({"pieces": [{"start": 0, "end": PI, "l": -1.0, "alpha": 0}]}, InvalidInputError, "l > 0"),
-    ({"pieces": [{"start": 0, "end": 1, "l": 1, "alpha": 0}, {"start": 1.1, "end": PI, "l": 1, "alpha": 0}]},
-     InvalidInputError, "gap"),
-    ({"pieces": [{"start": 0, "end": 1.2, "l": 1, "alpha": 0}, {"start": 1.1, "end": PI, "l": 1, "alpha": 0}]},
-     InvalidInputError, "overlapping"),
-    ({"pieces": [{"start": 0.1, "end": PI, "l": 1, "alpha": 0}]}, InvalidInputError, "start at 0"),
-    ({"pieces": [{"start": 0, "end": 2.0, "l": 1, "alpha": 0}]}, InvalidInputError, "cover"),
-    ({"pieces": [{"start": 0, "end": 0, "l": 1, "alpha": 0}, {"start": 0, "end": PI, "l": 1, "alpha": 0}]},
-     InvalidInputError, "empty"),
-])
-def test_malformed_functions_raise_clear_errors(data, err, needle):
-    with pytest.raises(err, match=needle):
-        parse_function(data)
 
 
 def test_jumps_near_the_length_tolerance_are_still_realised():

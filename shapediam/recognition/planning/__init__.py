@@ -20,6 +20,18 @@ when one is given, and otherwise within ``fallback_time_limit`` seconds
 (default :data:`FALLBACK_TIME_LIMIT`), past which
 :class:`~shapediam.errors.TimeLimitError` names the "suboptimal fallback time
 limit" (``fallback_time_limit=None`` lets it run unbounded).
+
+Parts with a partial plateau (a circular sector) have no finite stable
+orientations: each registered planner routes them to
+:mod:`shapediam.recognition.planning.plateaus` (``optimal`` in its optimal
+mode, the others greedily; ``extras["plateaus"]`` says so), so the time
+share and the fallback above apply to them unchanged.
+
+Whenever some part is generalized (bulges), the plan :func:`plan_parts`
+returns carries ``extras["d_equivalent"]`` whatever planner made it
+(:func:`d_equivalent_records`): the pairs of parts with one diameter function
+up to a shift (a disc and a Reuleaux triangle of its width), which no sensor
+reading at any ``eps`` tells apart (Rao & Goldberg, 3.2).
 """
 
 from __future__ import annotations
@@ -27,10 +39,12 @@ from __future__ import annotations
 import dataclasses
 import importlib
 import math
+from collections.abc import Sequence
 
 from shapediam.errors import InvalidInputError
 
-__all__ = ["PLANNERS", "get_planner", "plan_parts", "DEFAULT_PLANNER", "OPTIMAL_SEARCH_LIMIT", "FALLBACK_TIME_LIMIT"]
+__all__ = ["PLANNERS", "get_planner", "plan_parts", "d_equivalent_records", "DEFAULT_PLANNER", "OPTIMAL_SEARCH_LIMIT",
+           "FALLBACK_TIME_LIMIT"]
 
 DEFAULT_PLANNER = "optimal"
 OPTIMAL_SEARCH_LIMIT = 10.0
@@ -58,6 +72,64 @@ def get_planner(name: str):
         if exc.name == mod:
             raise InvalidInputError(f"planner {name!r} is not implemented yet") from None
         raise
+
+
+def d_equivalent_records(parts) -> list[dict] | None:
+    """The d-equivalent pairs of a parts set with a generalized part, as the plateau planner writes them.
+
+    Two parts are d-equivalent when ``d_b(phi) = d_a(phi + t)`` for all
+    ``phi`` (Rao & Goldberg, 3.2; for arcs
+    :func:`~shapediam.recognition.arc_squeeze.arc_d_equivalent`): every
+    reading of one is a reading of the other, so no grasp sequence at any
+    ``eps`` separates them. Each part is paired with the first earlier part
+    heading its class (the rule of
+    :class:`shapediam.recognition.planning.plateaus.AtomSpace`, so both give one
+    list), with the first shift found.
+
+    Parameters
+    ----------
+    parts : sequence of Part or (name, polygon) pairs
+
+    Returns
+    -------
+    list of dict or None
+        ``[{"parts": [a, b], "shift": t}, ...]`` (``t`` in ``[0, pi)``);
+        None when no part is a :class:`~shapediam.geometry.GeneralizedPolygon`
+        (polygon plans are unchanged).
+    """
+    import numpy as np
+
+    from shapediam.geometry import GeneralizedPolygon, generalized_diameter_function
+    from shapediam.recognition.arc_squeeze import arc_d_equivalent
+    from shapediam.recognition.graph import as_library
+
+    names, polys = as_library(parts)
+    if not any(isinstance(P, GeneralizedPolygon) for P in polys):
+        return None
+    ds = [generalized_diameter_function(P if isinstance(P, GeneralizedPolygon)
+                                        else GeneralizedPolygon(P.vertices, np.zeros(len(P.vertices))))
+          for P in polys]
+    head, out = list(range(len(ds))), []
+    for b in range(len(ds)):
+        for a in range(b):
+            if head[a] != a:
+                continue
+            t = arc_d_equivalent(ds[a], ds[b])
+            if t:
+                head[b] = a
+                out.append({"parts": [names[a], names[b]], "shift": float(t[0])})
+                break
+    return out
+
+
+def _with_d_equivalent(plan, parts):
+    """``plan`` with ``extras["d_equivalent"]`` for generalized parts, unless its planner wrote it."""
+    if "d_equivalent" in plan.extras or not isinstance(parts, Sequence):
+        return plan
+    recs = d_equivalent_records(parts)
+    if recs is None:
+        return plan
+    return dataclasses.replace(plan, extras=dict(plan.extras, d_equivalent=recs))
 
 
 def plan_parts(parts, eps: float, planner: str = DEFAULT_PLANNER, *, time_limit: float | None = None,
@@ -96,8 +168,15 @@ def plan_parts(parts, eps: float, planner: str = DEFAULT_PLANNER, *, time_limit:
     -------
     Plan
         After a fallback, ``planner == "suboptimal"`` and
-        ``extras["fallback"] == {"from": "optimal", "reason": "time limit S s"}``.
+        ``extras["fallback"] == {"from": "optimal", "reason": "time limit S s"}``;
+        with a generalized part, ``extras["d_equivalent"]``
+        (:func:`d_equivalent_records`) whatever the planner.
     """
+    return _with_d_equivalent(_plan(parts, eps, planner, time_limit, search_time_limit, fallback,
+                                    fallback_time_limit, budget, options), parts)
+
+
+def _plan(parts, eps, planner, time_limit, search_time_limit, fallback, fallback_time_limit, budget, options):
     from shapediam.budget import as_budget, format_bytes, format_seconds
     from shapediam.errors import ResourceLimitError, TimeLimitError
 

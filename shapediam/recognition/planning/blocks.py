@@ -19,10 +19,12 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["row_ids", "hypothesis_blocks", "pair_analysis", "pair_bytes", "CHUNK", "UNREACHABLE"]
+__all__ = ["row_ids", "hypothesis_blocks", "pair_analysis", "pair_bytes", "CHUNK", "UNREACHABLE",
+           "one_grasp_table", "one_grasp_bytes", "unresolvable_in_one"]
 
 UNREACHABLE = np.iinfo(np.int32).max // 2
 CHUNK = 1 << 22  # entries per gather of the pair analysis: a few tens of MB at a time
+ONE_GRASP_MAX_BYTES = 32 << 20  # the one-grasp table is a shortcut: never worth more than this
 
 
 def row_ids(M) -> np.ndarray:
@@ -134,3 +136,78 @@ def pair_bytes(B: int, G: int) -> int:
     """Peak bytes of the pair analysis on ``B`` blocks and ``G`` cells: the
     ``(B, B)`` tables and one chunk of gathers (at most ``CHUNK`` entries)."""
     return 40 * B * B + 17 * min(B * B * G, CHUNK + B * G)
+
+
+def one_grasp_bytes(space) -> int:
+    """Bytes of :func:`one_grasp_table` (0 when it is not built): ``n^2 ceil(G / 8)``
+    plus one chunk of 64 cells as bools while it is built."""
+    n, G = space.n, len(space._cell_bounds)
+    size = n * n * ((G + 7) // 8)
+    if size > ONE_GRASP_MAX_BYTES or not space._dynamic or not _windows_are_pairwise(space):
+        return 0
+    return size + n * n * 64
+
+
+def _windows_are_pairwise(space) -> bool:
+    """True when whether two hypotheses share a reading window does not depend on the rest of the set.
+
+    :func:`~.hypotheses.reading_windows` merges diameters within ``tol`` of the previous
+    one present, so in general the classes depend on the whole set. Not when the
+    distinct diameters fall into clusters (consecutive gaps at most ``tol``) each
+    at most ``tol`` wide, every hypothesis's class (``gt`` of
+    :attr:`HypothesisSpace._reading_index`) is the last entry of its cluster, and
+    every cluster's window end ``g2`` is one cluster's last entry, the same for all
+    its entries: then any present entry of a cluster stands for it, and two
+    hypotheses of diameter ranks ``i <= j`` share a window iff ``j <= g2[i]``.
+    """
+    U, urank, gt, g2, prefix, e = space._reading_index
+    new = np.concatenate([[True], np.diff(U) > space.tol])
+    cid = np.cumsum(new) - 1
+    first = np.flatnonzero(new)
+    last = np.append(first[1:] - 1, len(U) - 1)
+    if np.any(U[last] - U[first] > space.tol) or not np.array_equal(gt, last[cid[urank]]):
+        return False
+    return bool(np.array_equal(g2[first], g2[last]) and np.array_equal(g2[first], last[cid[g2[first]]]))
+
+
+def one_grasp_table(space):
+    """``(n, n, ceil(G / 8))`` uint8 bitsets, or None: bit ``c`` of ``[a, b]`` is set when after
+    a grasp in cell ``c`` hypotheses a and b still have to be told apart and share a reading window.
+
+    A state ``S`` is resolved by a grasp in cell ``c`` (every reading window of the moved set
+    is a leaf, :attr:`HypothesisSpace.must_separate`) iff no pair of ``S`` has bit ``c`` set.
+    That is exact when sharing a window is a property of the pair (:func:`_windows_are_pairwise`:
+    windows being maximal runs of sorted diameters at most ``2 (eps + tol)`` wide, two moved
+    hypotheses with diameter ranks ``i <= j`` then share one iff ``j <= g2[i]``, the last rank
+    within ``2 (eps + tol)`` above ``i`` -- the comparison the windows are built from). None when that fails, when
+    nothing is ever separated, or beyond ``ONE_GRASP_MAX_BYTES``. Padding bits past ``G`` are set.
+    """
+    if not one_grasp_bytes(space):
+        return None
+    U, urank, gt, g2, prefix, e = space._reading_index
+    lo = np.minimum(urank[:, None], urank[None, :])
+    hi = np.maximum(urank[:, None], urank[None, :])
+    bad = space.must_separate & (hi <= g2[lo])  # (n, n): the moved pair keeps the state unresolved
+    T = space.move_table
+    n, G = T.shape
+    nb = (G + 7) // 8
+    out = np.empty((n, n, nb), np.uint8)
+    for c0 in range(0, G, 64):
+        Tc = T[:, c0:c0 + 64]
+        out[:, :, c0 // 8:(c0 + Tc.shape[1] + 7) // 8] = np.packbits(bad[Tc[:, None, :], Tc[None, :, :]], axis=2,
+                                                                    bitorder="little")
+    if G % 8:
+        out[:, :, -1] |= np.uint8((0xFF << (G % 8)) & 0xFF)
+    return out
+
+
+def unresolvable_in_one(space, table, hyps) -> bool:
+    """True when no single grasp resolves ``hyps`` (``(k,)`` int), by ``table`` of
+    :func:`one_grasp_table`: every cell has a pair of ``hyps`` that shares a window and must be
+    told apart. (False: some cell may resolve it; the grasps' runs and margins decide.)"""
+    ms = space.must_separate[np.ix_(hyps, hyps)]
+    ia, ib = np.nonzero(np.triu(ms))
+    if len(ia) == 0:
+        return False
+    acc = np.bitwise_or.reduce(table[hyps[ia], hyps[ib]], axis=0)
+    return bool(np.all(acc == 0xFF))

@@ -52,7 +52,8 @@ from shapediam.io import Part
 from shapediam.geometry.polygon import Polygon
 from shapediam.recognition.squeeze import transfer_function
 from shapediam.tolerance import BOUNDARY_MARGIN, length_tol
-from shapediam.recognition.planning.blocks import UNREACHABLE, hypothesis_blocks, pair_analysis, pair_bytes, row_ids
+from shapediam.recognition.planning.blocks import (UNREACHABLE, hypothesis_blocks, one_grasp_bytes, pair_analysis,
+                                                   pair_bytes, row_ids)
 
 __all__ = [
     "HypothesisSpace",
@@ -300,9 +301,8 @@ class HypothesisSpace:
         analysis on ``B0`` blocks (:func:`.blocks.pair_bytes`, in chunks), ``B0`` the
         blocks before refinement (refinement only splits, so the blocks it
         ends with need at least this much; the exact size is reserved again
-        once known). The dense ``(n, n, G)`` table of all pairs and cells is
-        never built.
-        """
+        once known); plus the search's one-grasp bitsets (:func:`.blocks.one_grasp_bytes`,
+        capped). The dense ``(n, n, G)`` table of all pairs and cells is never built."""
         n = self.n
         pairs = 24 * n * n
         if not self._dynamic:
@@ -312,7 +312,7 @@ class HypothesisSpace:
         table = 8 * G * n
         b0 = self._initial_blocks
         refine = table + 40 * G * n if b0 < n else 0
-        return max(table + 24 * G * nk, refine, table + pairs + pair_bytes(b0, G))
+        return max(table + 24 * G * nk, refine, table + pairs + pair_bytes(b0, G)) + one_grasp_bytes(self)
 
     @cached_property
     def _initial_blocks(self) -> int:

@@ -71,6 +71,9 @@ from shapediam.recognition.planning.optimal import PlanningTimeout
 
 __all__ = ["plan", "opt_grasp", "OptGraspResult", "LEAF_RULES", "verify_static"]
 
+MAX_CLIQUE = 26
+"""Largest clique OPT_GRASP takes: its table has 2^q sub-cliques (beyond, InvalidInputError up front)."""
+
 LEAF_RULES = ("text", "pseudocode")
 
 
@@ -113,7 +116,7 @@ class _CliqueDP:
         self.leaf_orientations = leaf_orientations
         self.verts = sorted(clique)
         q = len(self.verts)
-        if q > 26:
+        if q > MAX_CLIQUE:
             raise InvalidInputError(f"OPT_GRASP enumerates 2^q sub-cliques; q = {q} is out of reach")
         if budget is not None:
             # h (int64) and the size buckets (a Python int, 8-byte pointer each) per sub-clique
@@ -268,6 +271,10 @@ def opt_grasp(parts, eps: float, *, factor: float = 1.0, leaf_rule: str = "text"
 
 def plan(parts, eps: float, **options) -> Plan:
     """The plan OPT_GRASP prints (``shapediam plan --planner paper-optimal``)."""
+    from shapediam.recognition.planning.plateaus import routed  # partial plateaus: atom sets, greedy (issue 12)
+
+    if (out := routed(parts, eps, "paper-optimal", options)) is not None:
+        return out
     return opt_grasp(parts, eps, **options).plan
 
 

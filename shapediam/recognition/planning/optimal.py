@@ -27,10 +27,15 @@ States are bitmasks of hypotheses (one Python integer each: hashing,
 inclusion and sizes are single operations). A state's grasps are evaluated
 together: :meth:`HypothesisSpace.candidate_effects` gives every distinct
 effect as one ``(R, k)`` array, :meth:`HypothesisSpace.outcome_masks` the
-reading windows of all R moved sets at once, and the lower bounds of all new
-children come from one matrix product per separation depth
-(:meth:`OptimalSolver._bounds`). The search visits the same states in the
-same order as a set-at-a-time implementation, so its plans are the same.
+reading windows of all R moved sets at once, and the lower bounds of new
+children are integer ANDs of the state with bitmask rows of the pairs of
+each separation depth (:meth:`OptimalSolver._bounds`). Most states are first
+tried with one grasp left and most of those fail; a table of one bit per pair
+and grasp cell (:func:`.blocks.one_grasp_table`) shows that failure -- every
+cell leaves a pair that must be told apart in one reading window -- without
+expanding the state (:meth:`OptimalSolver._unresolvable_in_one`). The search
+visits the same states in the same order as a set-at-a-time implementation,
+so its plans (and its statistics) are the same.
 
 The first grasp meets the part at an unknown orientation (docs/formats.md), so the
 root's children are the reading windows of all stable orientations; the
@@ -62,6 +67,7 @@ import numpy as np
 from shapediam.budget import Budget, as_budget
 from shapediam.errors import InvalidInputError, ShapediamError, TimeLimitError
 from shapediam.recognition.plan import GraspNode, Leaf, Plan, sigma_equivalent_records
+from shapediam.recognition.planning.blocks import one_grasp_table, unresolvable_in_one
 from shapediam.recognition.planning.hypotheses import HypothesisSpace
 
 __all__ = ["plan", "OptimalSolver", "PlanningTimeout", "optimal_length", "plan_with_states", "LEAF_RULES"]
@@ -127,13 +133,15 @@ class OptimalSolver:
         self._logB = math.log(B)
         # Pairs that must be told apart, by separation depth (the pair bound), and the
         # cross pairs that need not be (then the information bound does not apply).
+        # Each as one bitmask row per hypothesis: a state holds such a pair iff some member's row meets it.
         W = np.where(space.must_separate, space.separation_depth, 0)
-        self._dtype = np.float32 if space.n * space.n < 2**24 else np.float64  # pair counts stay exact
-        self._levels = [(int(t), (W >= t).astype(self._dtype)) for t in np.unique(W[W > 0])]
+        self._levels = [(int(t), _bit_rows(W >= t)) for t in np.unique(W[W > 0])[::-1]]  # deepest first
         cross = space.part[:, None] != space.part[None, :]
-        self._loose = (cross & ~space.must_separate).astype(self._dtype)
-        self._onehot = (space.part[:, None] == np.arange(len(space.names))[None, :]).astype(self._dtype)
+        self._loose = _bit_rows(cross & ~space.must_separate)
+        self._part = space.part.tolist()
         self.bound: dict[int, int] = {}  # best known lower bound, or the cost once solved
+        self._one = None  # (table,) of blocks.one_grasp_table once built
+        self._none_in_one: set[int] = set()  # states no single grasp resolves, shown without expanding them
 
     # -- bounds ------------------------------------------------------------
     def lower_bound(self, key: int) -> int:
@@ -144,32 +152,25 @@ class OptimalSolver:
         return b
 
     def _bounds(self, keys: list[int]) -> None:
-        """Lower bounds of new states, all at once (sets resolved states' cost 0).
+        """Lower bounds of new states (sets resolved states' cost 0).
 
-        For the ``(C, n)`` 0/1 membership matrix ``X`` of the states, a state
-        holds a pair of depth at least ``t`` iff ``(X A_t X^T)`` is nonzero on
-        its diagonal, ``A_t`` the pairs that must be told apart with
-        separation depth ``>= t`` -- one matrix product per distinct depth
-        instead of a submatrix per state.
+        A state holds a pair of separation depth at least ``t`` that must be
+        told apart iff one of its members' rows of ``A_t`` (as a bitmask)
+        meets the state: one integer AND per member and depth. (Small integer
+        operations, where a matrix product per batch of states would wait for
+        a multithreaded BLAS on a shared machine.)
         """
-        sp = self.space
-        nb = (sp.n + 7) // 8
-        raw = np.frombuffer(b"".join(k.to_bytes(nb, "little") for k in keys), np.uint8).reshape(len(keys), nb)
-        X = np.unpackbits(raw, axis=1, bitorder="little")[:, : sp.n].astype(self._dtype)
-        pair = np.zeros(len(keys), np.int64)
-        for t, A in self._levels:
-            hit = np.einsum("ij,ij->i", X @ A, X) > 0
-            pair[hit] = t
-        loose = np.einsum("ij,ij->i", X @ self._loose, X) > 0  # a cross pair that need not be told apart
-        parts = np.count_nonzero(X @ self._onehot, axis=1)
-        for i, key in enumerate(keys):
-            if pair[i] == 0:  # resolved: one part, or nothing left that must be told apart
+        part = self._part
+        for key in keys:
+            hs = _bits(key)
+            pair = next((t for t, rows in self._levels if any(rows[h] & key for h in hs)), 0)
+            if pair == 0:  # resolved: one part, or nothing left that must be told apart
                 self.exact[key] = (0, None)
                 self.bound[key] = 0
                 continue
-            b = max(1, int(pair[i]))
-            if not loose[i]:
-                b = max(b, math.ceil(math.log(int(parts[i])) / self._logB - 1e-12))
+            b = max(1, pair)
+            if not any(self._loose[h] & key for h in hs):  # no cross pair that need not be told apart
+                b = max(b, math.ceil(math.log(len({part[h] for h in hs})) / self._logB - 1e-12))
             self.bound[key] = b
 
     # -- expansion -----------------------------------------------------------
@@ -179,7 +180,7 @@ class OptimalSolver:
         if got is not None:
             return got
         sp = self.space
-        self.expanded += 1
+        self.expanded += key not in self._none_in_one  # counted once, however the state was first looked at
         xs, widths, moved = sp.candidate_effects(sp.members(key))
         seen = set()
         out = []
@@ -223,6 +224,8 @@ class OptimalSolver:
             raise PlanningTimeout("optimal planner: time limit exceeded")
         if self.budget is not None:
             self.budget.tick(self.expanded, None, "planning (optimal search, states expanded)")
+        if k == 1 and key not in self._exp and self._unresolvable_in_one(key):
+            return False  # what the expansion would find (no grasp has only leaves), without building it
         opts = []
         bound = self.bound
         get = bound.__getitem__
@@ -244,6 +247,22 @@ class OptimalSolver:
                 self.bound[key] = k
                 return True
         return False
+
+    def _unresolvable_in_one(self, key: int) -> bool:
+        """No single grasp resolves state ``key`` (:func:`.blocks.unresolvable_in_one`).
+
+        Most states the search meets are first tried with one grasp left, and most fail: there
+        the outcome of every candidate grasp (its windows, its children's bounds) is not needed,
+        only that each cell leaves some pair that must be told apart in one window.
+        """
+        if self._one is None:
+            self._one = (one_grasp_table(self.space),)
+        table = self._one[0]
+        if table is None or not unresolvable_in_one(self.space, table, self.space.members(key)):
+            return False
+        self.expanded += 1
+        self._none_in_one.add(key)
+        return True
 
     @property
     def states(self) -> int:
@@ -282,6 +301,23 @@ class OptimalSolver:
             out["branches"] = [{"diameter": float(lab), "node": self.state_tree(ch.children[w])}
                                for lab, w in sp.labels([sp.members(c) for c in ch.children], ch.valleys(sp))]
         return out
+
+
+def _bit_rows(M) -> list[int]:
+    """The rows of an ``(n, n)`` bool matrix as bitmasks (bit j of row i: ``M[i, j]``)."""
+    packed = np.packbits(np.asarray(M, bool), axis=1, bitorder="little")
+    nb, buf = packed.shape[1], packed.tobytes()
+    return [int.from_bytes(buf[i * nb:(i + 1) * nb], "little") for i in range(len(packed))]
+
+
+def _bits(key: int) -> list[int]:
+    """The set bits of ``key``, lowest first."""
+    out = []
+    while key:
+        low = key & -key
+        out.append(low.bit_length() - 1)
+        key ^= low
+    return out
 
 
 def _root(space: HypothesisSpace, solver: OptimalSolver):
@@ -350,6 +386,12 @@ def plan(parts, eps, *, max_grasps: int | None = None, time_limit: float | None 
     continue from. ``tests/recognition/test_optimal.py`` checks lengths against
     :mod:`shapediam.recognition.planning.exhaustive`.
     """
+    from shapediam.recognition.planning.plateaus import routed  # partial plateaus: atom sets (issue 12)
+
+    if space is None and (out := routed(parts, eps, "optimal", dict(
+            max_grasps=max_grasps, time_limit=time_limit, budget=budget, require_split=require_split or None,
+            leaf_rule=None if leaf_rule == "separable" else leaf_rule))) is not None:
+        return out
     if space is None:
         name = _DEPRECATED_LEAF_RULES.get(leaf_rule, leaf_rule) if isinstance(leaf_rule, str) else leaf_rule
         if name not in LEAF_RULES:

@@ -50,6 +50,9 @@ from shapediam.recognition.graph import PartLibrary, StableDiameterGraph, _atom_
 from shapediam.recognition.plan import GraspNode, Leaf, Plan
 from shapediam.tolerance import BOUNDARY_MARGIN, length_tol
 from shapediam.recognition.planning import angles
+from shapediam.recognition.planning.cells import (cell_children, column_sets, cut_labels, cut_split,  # noqa: F401
+                                                  largest_cell, largest_cut_child)
+from shapediam.recognition.planning.migration_index import MigrationIndex, mask_of
 
 __all__ = ["plan", "suboptimal", "SuboptimalResult", "run_online", "VARIANTS"]
 
@@ -71,12 +74,6 @@ class SuboptimalResult:
     lists: dict = field(default_factory=dict)
     events: dict = field(default_factory=dict)
     q_prime: int = 0
-
-
-# With a single cut any label below it works (two cells, the midpoint of the
-# two labels is the cut); this relative offset only keeps the label clear of
-# the cut by far more than the length tolerance. Not a tolerance.
-_LONE_LABEL_OFFSET = 1e-3
 
 
 class _Builder:
@@ -105,6 +102,20 @@ class _Builder:
         self._dead: dict = {}
         self._cell_memo: dict = {}
         self._cut_memo: dict = {}
+        self._largest_memo: dict = {}
+        self._length_tol = length_tol(self.lib.scale)  # np.finfo per call was measurable
+        self._cut_fit_memo: dict = {}
+        self._index: MigrationIndex | None | bool = None  # built on first use; False: not kept
+
+    def _migration_index(self) -> MigrationIndex | None:
+        """The library's table of migrations (one per plan), or None when it is too large to keep."""
+        if self._index is None:
+            self._index = False
+            if not self.paper and MigrationIndex.fits(self.lib, self.budget.memory_limit):
+                idx = MigrationIndex(self.lib)
+                if idx.exact:
+                    self._index = idx
+        return self._index or None
 
     # -- the recursion over sets of hypotheses ----------------------------------
     def resolve(self, T: dict[int, list[int]], path: frozenset = frozenset()):
@@ -132,7 +143,11 @@ class _Builder:
         self.events["grasps"] += 1
         self.rot_margin = min(self.rot_margin, half_width)
         newT: dict[int, list[int]] = {}
-        tgt = {v: int(self.lib.migrate(v, x)) for v in vs}
+        idx = self._migration_index()
+        if idx is None:
+            tgt = {v: int(self.lib.migrate(v, x)) for v in vs}
+        else:  # x is a usable atom's middle, over 1e-6 from any start: both searches agree
+            tgt = dict(zip(vs, idx.table(vs, [x % PI])[:, 0].tolist()))
         for v in vs:
             newT.setdefault(tgt[v], []).extend(T[v])
             for o in T[v]:
@@ -197,7 +212,8 @@ class _Builder:
         if need > self.budget.memory_limit:  # reserve refuses exactly these; most tables are small
             self.budget.reserve(need, f"SUBOPTIMAL's table of grasp outcomes ({len(vs)} orientations x {len(bps)} atoms)")
         mids = _atom_mids(bps)
-        tab = self.lib.migrate_table(vs, mids)
+        idx = self._migration_index()
+        tab = self.lib.migrate_table(vs, mids) if idx is None else idx.table(vs, mids)
         return bps, mids, tab
 
     def _splits_all(self, tab) -> tuple[np.ndarray, np.ndarray]:
@@ -300,8 +316,7 @@ class _Builder:
         for k in range(len(mids)):
             g = int(label[k])
             if g not in biggest:
-                _, ch = self._cell_children(sets[g])
-                biggest[g] = max(len(c_) for c_ in ch)
+                biggest[g] = self._largest_cell(sets[g])
             big = biggest[g]
             if big < len(vals_of[g]):
                 a, b = _atom_interval(bps, k) if len(bps) else (0.0, PI)
@@ -313,16 +328,16 @@ class _Builder:
         # Try cuts placed between the consistency intervals (a non-transitive
         # "confusable" relation, see cut_split).
         cuts = []
-        cut_of: dict[int, object] = {}  # per set of targets: its cut split
+        cut_of: dict[int, int | None] = {}  # per set of targets: its cut split's largest child
         for k in range(len(mids)):
             g = int(label[k])
             if g not in cut_of:
-                cut_of[g] = self._cut_split(sets[g])
-            cs, vals = cut_of[g], vals_of[g]
-            if cs is None or max(len(ch) for ch in cs[1]) >= len(vals):
+                cut_of[g] = self._largest_cut_child(sets[g])
+            big, vals = cut_of[g], vals_of[g]
+            if big is None or big >= len(vals):
                 continue
             a, b = _atom_interval(bps, k) if len(bps) else (0.0, PI)
-            cuts.append(angles.Candidate(a, b, -max(len(ch) for ch in cs[1]), k))
+            cuts.append(angles.Candidate(a, b, -big, k))
         c = angles.choose(cuts, self.angle)
         if c is not None:
             self.events["cuts"] += 1
@@ -350,7 +365,25 @@ class _Builder:
             self._cut_memo[key] = cut_split(self.lib.diameters[ids], self.g.eps)
         return self._cut_memo[key]
 
-    def _state(self, S: frozenset, successors: bool = True):
+    # The grasp choice only compares sizes of the largest child: counted
+    # without building the children (the same cells, the same cuts).
+    def _largest_cell(self, ids: np.ndarray) -> int:
+        key = ids.tobytes()
+        out = self._largest_memo.get(key)
+        if out is None:
+            out = self._largest_memo[key] = largest_cell(self.lib.diameters[ids], self.g.eps, self.lib.scale,
+                                                         tol=self._length_tol)
+        return out
+
+    def _largest_cut_child(self, ids: np.ndarray) -> int | None:
+        key = ids.tobytes()
+        if key not in self._cut_fit_memo:
+            d = self.lib.diameters[ids]
+            fit = cut_labels(d, self.g.eps)
+            self._cut_fit_memo[key] = None if fit is None else largest_cut_child(d, self.g.eps, fit)
+        return self._cut_fit_memo[key]
+
+    def _state(self, S, successors: bool = True):
         """Breakpoints and successors of one look-ahead state (cached).
 
         Returns ``(bps, succ)``: ``succ`` lists ``(k, next set, splits)`` for
@@ -359,8 +392,12 @@ class _Builder:
         distinct set of targets (a later atom leading to the same set would
         find it seen). With ``successors=False`` (a state on the search's
         last level, whose successors are never expanded) ``succ`` is None
-        unless an atom splits.
+        unless an atom splits. States are bit masks when the library's
+        :class:`MigrationIndex` is kept (:meth:`_state_indexed`), else frozensets.
         """
+        idx = self._migration_index()
+        if idx is not None:
+            return self._state_indexed(idx, S, successors)
         st = self._state_atoms.get(S)
         if st is None or (st[1] is None and successors):
             bps, mids, tab = self._atoms(sorted(S))
@@ -384,9 +421,55 @@ class _Builder:
             self._state_atoms[S] = st
         return st
 
+    def _state_indexed(self, idx: MigrationIndex, S: int, successors: bool):
+        # The same answers from the precomputed migrations: S's atoms are the
+        # ranks of its vertices' starts, and on a usable atom (wider than
+        # 2 BOUNDARY_MARGIN, so its middle is strictly inside) the table at
+        # the middle is G's column at the atom's start rank.
+        st = self._state_atoms.get(S)
+        if st is not None and (st[1] is not None or not successors):
+            return st
+        # Thousands of small states per plan: direct ufunc and method calls
+        # skip numpy's Python-level wrappers (flatnonzero, any).
+        ids = np.array(idx.ids_of(S))
+        ranks = np.logical_or.reduce(idx.starts[ids], axis=0).nonzero()[0]
+        bps = idx.U[ranks]
+        need = 4 * 8 * len(ids) * max(len(bps), 1)  # as _atoms predicts it
+        if need > self.budget.memory_limit:
+            self.budget.reserve(need, f"SUBOPTIMAL's table of grasp outcomes ({len(ids)} orientations x {len(bps)} atoms)")
+        width = np.empty_like(bps)  # np.append(bps[1:], bps[0] + PI) - bps
+        width[:-1] = bps[1:] - bps[:-1]
+        width[-1] = (bps[0] + PI) - bps[-1]
+        usable = (width > 2 * BOUNDARY_MARGIN).nonzero()[0]
+        cols = ranks[usable]
+        rows = ids[:, None]
+        sub = idx.G[rows, cols]
+        # _splits_all's test on the usable columns: a gap above the threshold.
+        D = idx.D[rows, cols]
+        D.sort(axis=0)
+        hit = np.logical_or.reduce(D[1:] - D[:-1] > self.thr, axis=0).nonzero()[0]
+        if len(hit):
+            j = int(hit[0])
+            succ = [(int(usable[j]), idx.column_masks(sub[:, j:j + 1])[0], True)]
+        elif not successors:
+            succ = None
+        else:
+            succ, met = [], set()
+            for j, m in enumerate(idx.column_masks(sub)):
+                if m not in met:
+                    met.add(m)
+                    succ.append((int(usable[j]), m, False))
+        st = (bps, succ)
+        self._state_atoms[S] = st
+        return st
+
     def _lookahead(self, vs, path):
-        start = frozenset(vs)
-        seen = set(path) | {start}
+        if self._migration_index() is not None:
+            start = mask_of(vs)
+            seen = {mask_of(p) for p in path} | {start}
+        else:
+            start = frozenset(vs)
+            seen = set(path) | {start}
         depth_of = {start: 0}
         queue = deque([(start, None, 0)])
         expanded = 0
@@ -429,129 +512,6 @@ class _Builder:
             if budget > self._dead.get(S, 0):
                 self._dead[S] = budget
         return None
-
-
-def column_sets(tab: np.ndarray) -> tuple[np.ndarray, list[np.ndarray]]:
-    """Columns of ``tab`` grouped by the set of values they hold.
-
-    ``tab`` is ``(r, c)`` non-negative ints (targets of r hypotheses at c
-    atoms). Returns ``(label, sets)``: ``label[k]`` names column k's group
-    and ``sets[label[k]]`` is ``np.unique(tab[:, k])``. Columns with one set
-    of targets lead to one set of diameters, so per-set tests run once.
-    """
-    srt = np.sort(tab, axis=0)
-    dup = np.zeros(srt.shape, bool)
-    dup[1:] = srt[1:] == srt[:-1]
-    # Repeats pushed to the end: equal sets give equal columns.
-    canon = np.sort(np.where(dup, srt.max(initial=0) + 1, srt), axis=0)
-    order = np.lexsort(canon[::-1])
-    B = canon[:, order]
-    new = np.ones(tab.shape[1], bool)
-    new[1:] = (B[:, 1:] != B[:, :-1]).any(axis=0)
-    label = np.empty(tab.shape[1], int)
-    label[order] = np.cumsum(new) - 1
-    count = (~dup).sum(axis=0)
-    sets = [canon[:count[k], k] for k in order[new]]
-    return label, sets
-
-
-def cell_children(values, eps: float, scale: float):
-    """Branch diameters = the distinct values; children = hypotheses each cell admits.
-
-    A reading nearest to label ``L_i`` lies in the closed cell between the
-    midpoints to its neighbours; a hypothesis with diameter d can give it when
-    ``[d - eps, d + eps]`` meets the cell. Returns ``(labels, children)``,
-    ``children[i]`` indexing ``values``.
-    """
-    values = np.asarray(values, float)
-    labels = np.array(distinct_values(values, scale))
-    mids = (labels[:-1] + labels[1:]) / 2
-    lo = np.searchsorted(mids, values - eps, side="left")
-    hi = np.searchsorted(mids, values + eps, side="right")
-    children: list[list[int]] = [[] for _ in labels]
-    for i, (a, b) in enumerate(zip(lo, hi)):
-        for c in range(a, b + 1):
-            children[c].append(i)
-    return labels.tolist(), children
-
-
-def cut_split(values, eps: float):
-    """Branch diameters whose reading cells split hypotheses that chain together.
-
-    When "confusable" (diameters within 2 eps) is not transitive, groups of a
-    partition cannot separate, but overlapping sets can: a reading in the
-    cell ``[c_{i-1}, c_i]`` is consistent with every hypothesis whose interval
-    ``[d - eps, d + eps]`` meets it. Cuts are tried, left to right, at the
-    middle of every gap between consecutive interval ends, kept when some
-    branch diameters ``L_0 < c_1 < L_1 < ...`` with ``(L_{i-1} + L_i) / 2 =
-    c_i`` realise them (so the nearest-branch rule reproduces the cells).
-
-    Returns
-    -------
-    (labels, children) or None; ``children[i]`` indexes ``values``.
-    """
-    values = np.asarray(values, float)
-    ends = np.unique(np.concatenate([values - eps, values + eps]))
-    if len(ends) < 2:
-        return None
-    fit = _CutLabels()
-    for c in ((ends[:-1] + ends[1:]) / 2).tolist():
-        fit.try_append(c)
-    if not fit.cuts:
-        return None
-    bounds = np.array([-math.inf] + fit.cuts + [math.inf])
-    meets = ((values + eps)[None, :] >= bounds[:-1, None]) & ((values - eps)[None, :] <= bounds[1:, None])
-    return fit.labels, [np.flatnonzero(row).tolist() for row in meets]
-
-
-class _CutLabels:
-    """Cuts accepted left to right, each kept when labels still realise them all.
-
-    Labels ``L_i`` with midpoints exactly at the cuts: ``L_i = s_i L_0 + k_i``
-    with alternating ``s_i``; each condition ``c_i < L_i < c_{i+1}`` bounds
-    ``L_0``, and any ``L_0`` inside all bounds works. Appending a cut changes
-    only the last two bounds, so the bounds of the earlier cuts are kept
-    (the same float operations in the same order as recomputing them all,
-    so the same labels), and a trial costs one pass over the labels.
-    """
-
-    def __init__(self):
-        self.cuts: list[float] = []
-        self.labels: list[float] | None = None
-        self._lo, self._hi = -math.inf, math.inf  # bounds of all cuts but the last
-        self._s, self._k = 1.0, 0.0  # s_i, k_i of the last cut
-
-    def try_append(self, c: float) -> bool:
-        if self.cuts:
-            lo, hi, s, k = self._lo, self._hi, self._s, self._k
-            last = self.cuts[-1]
-            a, b = (last - k) / s, (c - k) / s
-            a, b = min(a, b), max(a, b)
-            lo, hi = max(lo, a), min(hi, b)
-        else:
-            lo, hi, s, k = -math.inf, c, 1.0, 0.0
-        pre_lo, pre_hi = lo, hi
-        s, k = -s, 2 * c - k
-        a, b = (c - k) / s, (math.inf - k) / s
-        a, b = min(a, b), max(a, b)
-        lo, hi = max(lo, a), min(hi, b)
-        if not lo < hi:
-            return False
-        # Keep L_0 well inside its bounds so each label is clear of its cuts.
-        if math.isfinite(lo):
-            L0 = (lo + hi) / 2
-        else:  # only one cut: any label below it, at a sensible distance
-            L0 = hi - max(abs(hi), 1.0) * _LONE_LABEL_OFFSET
-        labels = [L0]
-        for x in self.cuts + [c]:
-            nl = 2 * x - labels[-1]
-            if not labels[-1] < x < nl:
-                return False
-            labels.append(nl)
-        self.cuts.append(c)
-        self.labels = labels
-        self._lo, self._hi, self._s, self._k = pre_lo, pre_hi, s, k
-        return True
 
 
 def _distance_to(bps, x) -> float:
@@ -688,6 +648,10 @@ def plan(parts, eps: float, **options) -> Plan:
 
     Options are those of :func:`suboptimal`.
     """
+    from shapediam.recognition.planning.plateaus import routed  # partial plateaus: atom sets, greedy (issue 12)
+
+    if (out := routed(parts, eps, "suboptimal", options)) is not None:
+        return out
     return suboptimal(parts, eps, **options).plan
 
 
