@@ -347,8 +347,11 @@ sys.exit(main(sys.argv[1:]))
 def test_signal_during_write_removes_the_temporary(files, tmp_path, sig):
     out = tmp_path / "out.json"
     out.write_text("old")
+    # A runner started in the background without job control (nohup, `make test &` in a script) ignores SIGINT,
+    # and the command rightly keeps an inherited SIG_IGN; give the child the default so the signal reaches it.
     proc = subprocess.Popen([sys.executable, "-c", SLOW_DISK, "diameter", str(files["parts"]), "-o", str(out)],
-                            stderr=subprocess.PIPE, stdout=subprocess.DEVNULL, text=True)
+                            stderr=subprocess.PIPE, stdout=subprocess.DEVNULL, text=True,
+                            preexec_fn=lambda: signal.signal(sig, signal.SIG_DFL))
     try:
         wait_for(lambda: any(p.name.endswith(".tmp") for p in tmp_path.iterdir()), "the temporary file")
         proc.send_signal(sig)
