@@ -17,6 +17,15 @@ from shapediam.recognition.planning.hypotheses import HypothesisSpace, coincidin
 from tests.cliutil import run
 
 TINY = 0.05
+# Optimal about 0.3-0.7 s and SUBOPTIMAL 0.2-0.5 s on this set (2 cores, idle to loaded): each well past TINY, so
+# the fallback tests do not depend on the machine. (8 coinciding parts stopped being enough once the optimal
+# search got fast: on an idle machine it finished inside TINY.)
+SLOW_TO_PLAN = (40, 0.02)
+
+
+def slow_to_plan():
+    k, eps = SLOW_TO_PLAN
+    return coinciding_parts(k, seed=0), eps
 # A generous bound on how late a 0.05 s limit may be noticed on a loaded machine.
 LATE = 15.0
 
@@ -146,15 +155,15 @@ def test_optimal_search_past_its_share_falls_back_to_suboptimal_and_says_so():
     from shapediam.recognition.planning import plan_parts
     from shapediam.recognition.verify import verify_plan
 
-    parts = coinciding_parts(8, seed=0)  # optimal needs about 1.6 s, suboptimal 0.5 s
-    p = plan_parts(parts, 0.05, search_time_limit=TINY)
+    parts, eps = slow_to_plan()
+    p = plan_parts(parts, eps, search_time_limit=TINY)
     assert p.planner == "suboptimal"
     assert p.extras["fallback"] == {"from": "optimal", "reason": "time limit 0.05 s"}
     out = p.to_json()
     assert out["planner"] == "suboptimal" and out["fallback"]["from"] == "optimal"
     assert verify_plan(parts, p).correct
     with pytest.raises(TimeLimitError, match="optimal search time limit"):
-        plan_parts(parts, 0.05, search_time_limit=TINY, fallback=False)
+        plan_parts(parts, eps, search_time_limit=TINY, fallback=False)
 
 
 def test_default_planner_is_optimal_without_fallback_when_it_finishes():
@@ -312,9 +321,9 @@ def test_cli_plan_time_limit_exit_2_one_line_no_output(hard_file, tmp_path, caps
 
 def test_cli_plan_reports_the_fallback(tmp_path, capsys):
     f = tmp_path / "p.json"
-    f.write_text(json.dumps({"parts": [{"name": p.name, "vertices": p.polygon.vertices.tolist()}
-                                       for p in coinciding_parts(8, seed=0)]}))
-    code, out, err = run(["plan", str(f), "--eps", "0.05", "--search-time-limit", "0.05", "-q"], capsys)
+    parts, eps = slow_to_plan()
+    f.write_text(json.dumps({"parts": [{"name": p.name, "vertices": p.polygon.vertices.tolist()} for p in parts]}))
+    code, out, err = run(["plan", str(f), "--eps", str(eps), "--search-time-limit", "0.05", "-q"], capsys)
     assert code == 0, err
     plan = json.loads(out)
     assert plan["planner"] == "suboptimal" and plan["fallback"] == {"from": "optimal", "reason": "time limit 0.05 s"}
@@ -429,8 +438,8 @@ def test_fallback_without_a_request_limit_gets_its_own_limit():
     from shapediam.recognition.planning import FALLBACK_TIME_LIMIT, OPTIMAL_SEARCH_LIMIT, plan_parts
 
     assert FALLBACK_TIME_LIMIT > OPTIMAL_SEARCH_LIMIT
-    parts = coinciding_parts(8, seed=0)  # optimal needs about 1.6 s, suboptimal 0.5 s
-    err, took = timed(lambda: plan_parts(parts, 0.05, search_time_limit=TINY, fallback_time_limit=TINY))
+    parts, eps = slow_to_plan()
+    err, took = timed(lambda: plan_parts(parts, eps, search_time_limit=TINY, fallback_time_limit=TINY))
     assert isinstance(err, TimeLimitError) and "suboptimal fallback time limit" in str(err) and took < LATE
     with pytest.raises(InvalidInputError, match="fallback_time_limit"):
         plan_parts(parts, 0.05, fallback_time_limit=0)
@@ -439,9 +448,9 @@ def test_fallback_without_a_request_limit_gets_its_own_limit():
 def test_fallback_within_a_request_limit_uses_the_rest_of_it():
     from shapediam.recognition.planning import plan_parts
 
-    parts = coinciding_parts(8, seed=0)
+    parts, eps = slow_to_plan()
     # the request's deadline, not fallback_time_limit, bounds the fallback
-    p = plan_parts(parts, 0.05, time_limit=600.0, search_time_limit=TINY, fallback_time_limit=TINY)
+    p = plan_parts(parts, eps, time_limit=600.0, search_time_limit=TINY, fallback_time_limit=TINY)
     assert p.planner == "suboptimal" and p.extras["fallback"]["from"] == "optimal"
 
 
